@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.21)
+project(mhbs VERSION 0.1.0 DESCRIPTION "2D DEM of methane-hydrate-bearing sediments" LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(OpenMP COMPONENTS CXX)
+
+add_library(mhbs INTERFACE)
+add_library(mhbs::mhbs ALIAS mhbs)
+target_compile_features(mhbs INTERFACE cxx_std_20)
+target_include_directories(mhbs INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mhbs INTERFACE Eigen3::Eigen fmt::fmt)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(mhbs INTERFACE OpenMP::OpenMP_CXX)
+endif()
+
+install(TARGETS mhbs EXPORT mhbs-targets)
+install(DIRECTORY include/mhbs DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT mhbs-targets NAMESPACE mhbs:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mhbs)
+configure_package_config_file(cmake/mhbs-config.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/mhbs-config.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mhbs)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mhbs-config-version.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mhbs-config.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/mhbs-config-version.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mhbs)
+
+if(PROJECT_IS_TOP_LEVEL)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  option(MHBS_BUILD_TESTS "Build the tests" ON)
+  option(MHBS_BUILD_EXAMPLES "Build the examples" ON)
+  option(MHBS_BUILD_BENCHMARKS "Build the benchmarks" ON)
+  option(MHBS_NATIVE "Compile our own targets for this machine (-march=native)" ON)
+else()
+  option(MHBS_BUILD_TESTS "Build the tests" OFF)
+  option(MHBS_BUILD_EXAMPLES "Build the examples" OFF)
+  option(MHBS_BUILD_BENCHMARKS "Build the benchmarks" OFF)
+  option(MHBS_NATIVE "Compile our own targets for this machine (-march=native)" OFF)
+endif()
+
+# Flags for mhbs's own executables only; consumers never inherit them.
+add_library(mhbs_own_flags INTERFACE)
+target_compile_options(mhbs_own_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(MHBS_NATIVE)
+  target_compile_options(mhbs_own_flags INTERFACE -march=native)
+endif()
+
+if(MHBS_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(MHBS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MHBS_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,95 @@
+// Composer of a contact law from its parts (spec Eq. 2: total = particle part + bond part).
+//
+// The parts are fixed at compile time. Each declares how many scalar history columns it needs;
+// the composer hands each part its own slice of the contact store's columns, and `if constexpr`
+// removes an empty part's code entirely. Kinematics come in by const reference and each part
+// returns a small result: no shared mutable state between parts.
+#pragma once
+
+#include <cstddef>
+
+#include "mhbs/contact/concepts.hpp"
+#include "mhbs/contact/kinematics.hpp"
+#include "mhbs/contact/linear_coulomb.hpp"
+#include "mhbs/contact/no_bond.hpp"
+#include "mhbs/contact/result.hpp"
+#include "mhbs/contact/rolling_resistance.hpp"
+
+namespace mhbs::contact {
+
+template <ParticlePart Particle, RollingPart Rolling = no_rolling, BondPart Bond = no_bond>
+struct contact_law {
+    using particle_part = Particle;
+    using rolling_part = Rolling;
+    using bond_part = Bond;
+
+    static constexpr bool has_rolling = Rolling::enabled;
+    static constexpr bool has_bond = Bond::enabled;
+    static constexpr std::size_t rolling_offset = Particle::history_size;
+    static constexpr std::size_t bond_offset = rolling_offset + Rolling::history_size;
+    static constexpr std::size_t history_size = bond_offset + Bond::history_size;
+    static_assert(has_rolling == (Rolling::history_size > 0),
+                  "a rolling part keeps its moment in history; an empty one has none");
+
+    struct parameters {
+        typename Particle::parameters particle{};
+        [[no_unique_address]] typename Rolling::parameters rolling{};
+        [[no_unique_address]] typename Bond::parameters bond{};
+
+        void validate() const {
+            particle.validate();
+            rolling.validate();
+            bond.validate();
+        }
+    };
+
+    /// h: history_size column pointers; c: the contact's row.
+    template <class S>
+    static contact_force<S> evaluate(const parameters& p, const contact_kinematics<S>& k, S* const* h,
+                                     std::size_t c) noexcept {
+        const auto part = Particle::apply(p.particle, k, h[0][c]);
+        contact_force<S> f{part.fn, part.fs, S(0)};
+        if constexpr (has_rolling) {
+            f.m = Rolling::apply(p.rolling, k, S(p.particle.kn), part.fn, h[rolling_offset][c]);
+        }
+        if constexpr (has_bond) {
+            const auto bond = Bond::apply(p.bond, k, h + bond_offset, c);
+            f.fn += bond.fn;
+            f.fs += bond.fs;
+            f.m += bond.m;
+        }
+        return f;
+    }
+
+    /// Stiffness the contact presents now: the particle part while touching, plus an active bond.
+    template <class S>
+    static contact_stiffness stiffness(const parameters& p, const contact_kinematics<S>& k,
+                                       const S* const* h, std::size_t c) noexcept {
+        contact_stiffness s;
+        if (k.un >= S(0)) {
+            s.kn = p.particle.kn;
+            s.ks = p.particle.ks;
+            if constexpr (has_rolling) s.km = Rolling::stiffness(p.rolling, p.particle.kn, double(k.r_common));
+        }
+        if constexpr (has_bond) {
+            const auto b = Bond::stiffness(p.bond, h + bond_offset, c);
+            s.kn += b.kn;
+            s.ks += b.ks;
+            s.km += b.km;
+        }
+        return s;
+    }
+
+    /// A pair whose history must survive even when the discs move out of the search range.
+    template <class S>
+    static bool keeps_alive(const S* const* h, std::size_t c) noexcept {
+        if constexpr (has_bond) return Bond::keeps_alive(h + bond_offset, c);
+        else return false;
+    }
+};
+
+/// The laws the scenes of mhbs use. Name new combinations here, never a Cartesian product.
+using frictional_law = contact_law<linear_coulomb>;
+using rolling_law = contact_law<linear_coulomb, rolling_resistance>;
+
+}  // namespace mhbs::contact

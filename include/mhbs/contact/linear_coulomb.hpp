@@ -1,0 +1,43 @@
+// Particle part of the contact law: linear normal spring and Coulomb tangential spring (Eq. 4a, 4b).
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+
+#include "mhbs/contact/kinematics.hpp"
+#include "mhbs/core/error.hpp"
+
+namespace mhbs::contact {
+
+struct linear_coulomb {
+    struct parameters {
+        double kn = 6.0e8;  // normal stiffness (N/m), Table 3
+        double ks = 4.0e8;  // shear stiffness (N/m), Table 3
+        double mu = 0.5;    // friction coefficient, Table 3
+
+        void validate() const {
+            require_positive("contact.kn", kn);
+            require_positive("contact.ks", ks);
+            require_non_negative("contact.mu", mu);
+        }
+    };
+
+    static constexpr std::size_t history_size = 1;  // Fs_p
+    static constexpr double reach = 0.0;           // acts only while touching
+
+    template <class S>
+    struct result {
+        S fn, fs;
+    };
+
+    /// Eq. 4a, 4b. Out of contact the cap is zero, which also drops the shear history.
+    template <class S>
+    static result<S> apply(const parameters& p, const contact_kinematics<S>& k, S& fs) noexcept {
+        const S fn = k.un >= S(0) ? S(p.kn) * k.un : S(0);
+        const S cap = S(p.mu) * fn;
+        fs = std::clamp(fs + S(p.ks) * k.dus, -cap, cap);
+        return {fn, fs};
+    }
+};
+
+}  // namespace mhbs::contact

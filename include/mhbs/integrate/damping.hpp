@@ -1,0 +1,35 @@
+// Damping policies of the integrator (spec section 6, Table 3: local 0.7, viscous 0).
+#pragma once
+
+#include <cmath>
+
+#include "mhbs/core/error.hpp"
+
+namespace mhbs::integrate {
+
+/// PFC local (non-viscous) damping, per degree of freedom: F <- F - alpha |F| sign(v).
+struct local_damping {
+    static constexpr bool enabled = true;
+    struct parameters {
+        double alpha = 0.7;
+        void validate() const { require_in_half_open("integration.damping.alpha", alpha, 0.0, 1.0); }
+    };
+    template <class S>
+    static S apply(const parameters& p, S force, S velocity) noexcept {
+        const S sign = velocity > S(0) ? S(1) : (velocity < S(0) ? S(-1) : S(0));
+        return force - S(p.alpha) * std::abs(force) * sign;
+    }
+};
+
+struct no_damping {
+    static constexpr bool enabled = false;
+    struct parameters {
+        void validate() const {}
+    };
+    template <class S>
+    static S apply(const parameters&, S force, S) noexcept {
+        return force;
+    }
+};
+
+}  // namespace mhbs::integrate

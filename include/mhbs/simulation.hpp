@@ -1,0 +1,355 @@
+// One simulation type composed at compile time from a scene configuration.
+//
+// A configuration names the scalar type, the contact law, the integrator, the neighbour search
+// and the boundary. The composition is checked slot by slot with readable static_asserts, and the
+// whole step is then ordinary inlined code: no virtual call, no heap object per contact.
+//
+// One step (leapfrog, velocities at half steps):
+//   1. rebuild the contact list when the search margin may have been used up (and re-check dt);
+//   2. contact forces per contact into contact columns (parallel, no shared writes);
+//   3. gather per particle through the CSR incidence index (parallel, fixed order);
+//   4. boundary forces (walls, membranes) in a fixed serial order;
+//   5. integrate, move the boundary, watch for NaN or a blow-up.
+// Steps 2, 3 and 5 write each output from exactly one loop iteration, so the result is the same
+// bits for any number of threads.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "mhbs/boundary/concepts.hpp"
+#include "mhbs/contact/concepts.hpp"
+#include "mhbs/contact/kinematics.hpp"
+#include "mhbs/core/contact_store.hpp"
+#include "mhbs/core/error.hpp"
+#include "mhbs/core/packing.hpp"
+#include "mhbs/core/particle_store.hpp"
+#include "mhbs/core/time_step.hpp"
+#include "mhbs/integrate/concepts.hpp"
+#include "mhbs/neighbour/concepts.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace mhbs {
+
+template <class Config>
+class simulation {
+public:
+    using scalar = typename Config::scalar;
+    using contact_law = typename Config::contact_law;
+    using integrator = typename Config::integrator;
+    using neighbour_search = typename Config::neighbour;
+    using boundary_type = typename Config::boundary;
+    using contacts_type = contact_store<scalar, contact_law::history_size>;
+
+    static_assert(std::is_floating_point_v<scalar>, "mhbs: Config::scalar must be float or double");
+    static_assert(contact::ContactLaw<contact_law>,
+                  "mhbs: Config::contact_law does not satisfy mhbs::contact::ContactLaw (compose it with "
+                  "mhbs::contact::contact_law<Particle, Rolling, Bond>)");
+    static_assert(integrate::Integrator<integrator>,
+                  "mhbs: Config::integrator does not satisfy mhbs::integrate::Integrator");
+    static_assert(neighbour::NeighbourSearch<neighbour_search>,
+                  "mhbs: Config::neighbour does not satisfy mhbs::neighbour::NeighbourSearch");
+    static_assert(boundary::Boundary<boundary_type>, "mhbs: Config::boundary does not satisfy mhbs::boundary::Boundary");
+
+    struct settings {
+        typename contact_law::parameters contact{};
+        typename integrator::parameters integration{};
+        typename neighbour_search::parameters neighbours{};
+        time_step_settings time_step{};
+        double density = 2600.0;  // solid density rho_s (kg/m^3), Table 3
+        int threads = 0;          // OpenMP threads; 0 keeps the runtime's default
+
+        void validate() const {
+            contact.validate();
+            integration.validate();
+            neighbours.validate();
+            time_step.validate();
+            require_positive("density", density);
+            require_in_closed("threads", threads, 0, 1024);
+        }
+    };
+
+    /// Checks everything before any work: parameters, discs, boundary.
+    simulation(const settings& s, boundary_type b, const packing& discs) : settings_(s), boundary_(std::move(b)) {
+        settings_.validate();
+        boundary_.validate();
+        validate_discs(discs);
+#ifdef _OPENMP
+        if (settings_.threads > 0) omp_set_num_threads(settings_.threads);
+#endif
+        particles_.reserve(discs.size());
+        for (std::size_t k = 0; k < discs.size(); ++k)
+            particles_.add(discs.x[k], discs.y[k], discs.r[k], settings_.density);
+        if (settings_.time_step.density_scaling != 1.0) particles_.scale_inertia(settings_.time_step.density_scaling);
+        r_min_ = discs.size() ? *std::min_element(discs.r.begin(), discs.r.end()) : 1.0;
+        check_overlaps();
+        dt_ = settings_.time_step.mode == time_step_mode::automatic ? 0.0 : settings_.time_step.dt;
+        rebuild();
+        if (settings_.time_step.mode == time_step_mode::fixed && dt_ > critical_.dt)
+            throw invalid_parameter("time_step.dt", dt_,
+                                    fmt::format("(0, {:.6g}] s: {}", critical_.dt, critical_.describe()));
+    }
+
+    // --- running ---------------------------------------------------------------------------
+
+    void step() {
+        if (needs_rebuild()) rebuild();
+        compute_contact_forces();
+        gather_forces();
+        boundary_.apply(particles_);
+        const scalar fastest2 = integrate();
+        boundary_.advance(particles_, dt_);
+        watch(fastest2);
+        time_ += dt_;
+        ++steps_;
+    }
+
+    void run(std::int64_t n) {
+        for (std::int64_t k = 0; k < n; ++k) step();
+    }
+
+    /// Forces a rebuild at the next step (after moving discs or changing the boundary by hand).
+    void invalidate_contacts() noexcept { force_rebuild_ = true; }
+
+    // --- state -----------------------------------------------------------------------------
+
+    [[nodiscard]] const particle_store<scalar>& particles() const noexcept { return particles_; }
+    [[nodiscard]] particle_store<scalar>& particles() noexcept { return particles_; }
+    [[nodiscard]] const contacts_type& contacts() const noexcept { return contacts_; }
+    [[nodiscard]] contacts_type& contacts() noexcept { return contacts_; }
+    [[nodiscard]] const boundary_type& boundary() const noexcept { return boundary_; }
+    [[nodiscard]] boundary_type& boundary() noexcept { return boundary_; }
+    [[nodiscard]] const settings& parameters() const noexcept { return settings_; }
+    [[nodiscard]] typename contact_law::parameters& contact_parameters() noexcept { return settings_.contact; }
+
+    [[nodiscard]] double time() const noexcept { return time_; }
+    [[nodiscard]] std::int64_t step_count() const noexcept { return steps_; }
+    [[nodiscard]] double dt() const noexcept { return dt_; }
+    [[nodiscard]] const critical_step& critical() const noexcept { return critical_; }
+    [[nodiscard]] std::int64_t rebuild_count() const noexcept { return rebuilds_; }
+    [[nodiscard]] double kinetic_energy() const noexcept { return particles_.kinetic_energy(); }
+
+    /// Mean unbalanced force over mean contact force (PFC's convergence measure); 0 when no contact
+    /// carries force. Uses the forces of the last step.
+    [[nodiscard]] double unbalanced_force_ratio() const noexcept {
+        double unbalanced = 0, carried = 0;
+        std::size_t loaded = 0;
+        const auto& g = settings_.integration;
+        for (std::size_t p = 0; p < particles_.size(); ++p) {
+            const double m = particles_.mass(p);
+            unbalanced += std::hypot(double(particles_.fx[p]) + m * g.gravity_x, double(particles_.fy[p]) + m * g.gravity_y);
+        }
+        for (std::size_t c = 0; c < contacts_.size(); ++c) {
+            const double f = std::hypot(double(contacts_.fx[c]), double(contacts_.fy[c]));
+            if (f > 0) {
+                carried += f;
+                ++loaded;
+            }
+        }
+        if (loaded == 0 || particles_.size() == 0) return 0.0;
+        return (unbalanced / double(particles_.size())) / (carried / double(loaded));
+    }
+
+    /// Rebuilds contacts now with a wider margin (e.g. to find pairs across a gap for bonding).
+    void rebuild(double extra_margin = 0.0) {
+        const double margin = settings_.neighbours.skin + extra_margin;
+        neighbour_search::candidates(particles_, boundary_, margin, candidates_);
+        contacts_.rebuild(candidates_, particles_.size(), [this](std::size_t c) {
+            return contact_law::keeps_alive(cold_history().data(), c);
+        });
+        boundary_.rebuild(particles_, margin);
+        reference_x_.assign(particles_.x.begin(), particles_.x.begin() + std::ptrdiff_t(particles_.size()));
+        reference_y_.assign(particles_.y.begin(), particles_.y.begin() + std::ptrdiff_t(particles_.size()));
+        force_rebuild_ = false;
+        ++rebuilds_;
+        update_time_step();
+    }
+
+private:
+    settings settings_;
+    boundary_type boundary_;
+    particle_store<scalar> particles_;
+    contacts_type contacts_;
+    std::vector<particle_pair> candidates_;
+    std::vector<scalar> reference_x_, reference_y_;
+    stiffness_sums stiffness_;
+    critical_step critical_;
+    double dt_ = 0, time_ = 0, r_min_ = 1;
+    std::int64_t steps_ = 0, rebuilds_ = 0;
+    bool force_rebuild_ = false;
+
+    auto cold_history() const noexcept { return contacts_.history_columns(); }
+
+    static void validate_discs(const packing& d) {
+        if (d.x.size() != d.r.size() || d.y.size() != d.r.size())
+            throw invalid_parameter("packing", "x, y and r must have the same length");
+        for (std::size_t k = 0; k < d.size(); ++k) {
+            mhbs::detail::require_finite(fmt::format("disc[{}].x", k), d.x[k]);
+            mhbs::detail::require_finite(fmt::format("disc[{}].y", k), d.y[k]);
+            require_positive(fmt::format("disc[{}].r", k), d.r[k]);
+        }
+    }
+
+    void check_overlaps() {
+        neighbour_search::candidates(particles_, boundary_, 0.0, candidates_);
+        for (const auto& pr : candidates_) {
+            scalar dx = particles_.x[pr.j] - particles_.x[pr.i], dy = particles_.y[pr.j] - particles_.y[pr.i];
+            boundary_.minimum_image(dx, dy);
+            const double ri = particles_.r[pr.i], rj = particles_.r[pr.j];
+            const double overlap = ri + rj - std::hypot(double(dx), double(dy));
+            if (overlap > std::min(ri, rj))
+                throw invalid_parameter(fmt::format("overlap of discs {} and {}", pr.i, pr.j), overlap,
+                                        fmt::format("<= the smaller radius, {} m", std::min(ri, rj)));
+        }
+    }
+
+    [[nodiscard]] bool needs_rebuild() const noexcept {
+        const double skin = settings_.neighbours.skin;
+        if (force_rebuild_ || skin <= 0.0) return true;
+        double moved2 = 0;
+        for (std::size_t k = 0; k < particles_.size(); ++k) {
+            scalar dx = particles_.x[k] - reference_x_[k], dy = particles_.y[k] - reference_y_[k];
+            boundary_.minimum_image(dx, dy);
+            moved2 = std::max(moved2, double(dx) * dx + double(dy) * dy);
+        }
+        return 2.0 * std::sqrt(moved2) + boundary_.displacement_since_rebuild() >= skin;
+    }
+
+    contact::contact_kinematics<scalar> kinematics(std::size_t i, std::size_t j) const noexcept {
+        const auto& p = particles_;
+        scalar dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
+        boundary_.minimum_image(dx, dy);
+        return contact::compute_kinematics<scalar>(dx, dy, p.r[i], p.r[j], p.vx[j] - p.vx[i], p.vy[j] - p.vy[i],
+                                                   p.w[i], p.w[j], scalar(dt_));
+    }
+
+    void compute_contact_forces() {
+        auto h = contacts_.history_columns();
+        auto& c = contacts_;
+        const auto& law = settings_.contact;
+        const std::size_t n = c.size();
+        const auto& r = particles_.r;
+#pragma omp parallel for schedule(static)
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::uint32_t i = c.i[k], j = c.j[k];
+            const auto kin = kinematics(i, j);
+            const auto f = contact_law::evaluate(law, kin, h.data(), k);
+            c.fn[k] = f.fn;
+            c.fs[k] = f.fs;
+            c.m[k] = f.m;
+            // Force on i: -Fn n + Fs t with t = (-ny, nx).
+            c.fx[k] = -f.fn * kin.nx - f.fs * kin.ny;
+            c.fy[k] = -f.fn * kin.ny + f.fs * kin.nx;
+            c.torque_i[k] = f.fs * r[i] + f.m;
+            c.torque_j[k] = f.fs * r[j] - f.m;
+        }
+    }
+
+    void gather_forces() {
+        auto& p = particles_;
+        const auto& c = contacts_;
+        const std::size_t n = p.size();
+#pragma omp parallel for schedule(static)
+        for (std::size_t q = 0; q < n; ++q) {
+            scalar fx = 0, fy = 0, t = 0;
+            for (std::uint32_t e = c.offsets[q]; e < c.offsets[q + 1]; ++e) {
+                const std::uint32_t entry = c.incidence[e];
+                const std::uint32_t k = entry >> 1;
+                if (entry & 1u) {
+                    fx -= c.fx[k];
+                    fy -= c.fy[k];
+                    t += c.torque_j[k];
+                } else {
+                    fx += c.fx[k];
+                    fy += c.fy[k];
+                    t += c.torque_i[k];
+                }
+            }
+            p.fx[q] = fx;
+            p.fy[q] = fy;
+            p.torque[q] = t;
+        }
+    }
+
+    scalar integrate() {
+        scalar fastest2 = 0;
+        const std::size_t n = particles_.size();
+        int blocks = 1;
+#ifdef _OPENMP
+        blocks = omp_get_max_threads();
+#endif
+#pragma omp parallel for schedule(static, 1) reduction(max : fastest2)
+        for (int b = 0; b < blocks; ++b) {
+            const std::size_t lo = n * std::size_t(b) / std::size_t(blocks);
+            const std::size_t hi = n * std::size_t(b + 1) / std::size_t(blocks);
+            fastest2 = std::max(fastest2, integrator::step(settings_.integration, particles_, scalar(dt_), lo, hi));
+        }
+        return fastest2;
+    }
+
+    void watch(scalar fastest2) const {
+        const auto& p = particles_;
+        // A NaN never wins a max, so look for it directly (cheap: one pass over two columns).
+        if (!std::isfinite(double(fastest2)))
+            throw simulation_error(steps_, "non-finite velocity: the run became unstable");
+        for (std::size_t k = 0; k < p.size(); ++k)
+            if (!std::isfinite(double(p.x[k]) + double(p.y[k]) + double(p.w[k])))
+                throw simulation_error(steps_, fmt::format("non-finite state of particle {} (x, y or spin is NaN)", k));
+        const double travel = std::sqrt(double(fastest2)) * dt_;
+        if (travel > 0.1 * r_min_)
+            throw simulation_error(steps_, fmt::format("blow-up: a disc moved {:.3g} m in one step, more than a tenth "
+                                                       "of the smallest radius ({:.3g} m); dt = {:.4g} s, {}",
+                                                       travel, r_min_, dt_, critical_.describe()));
+    }
+
+    void update_time_step() {
+        const auto& p = particles_;
+        const std::size_t n = p.size();
+        stiffness_.reset(n);
+        const auto h = contacts_.history_columns();
+        const auto& law = settings_.contact;
+        for (std::size_t k = 0; k < contacts_.size(); ++k) {
+            const std::uint32_t i = contacts_.i[k], j = contacts_.j[k];
+            const auto kin = kinematics(i, j);
+            const auto s = contact_law::stiffness(law, kin, h.data(), k);
+            if (s.kn == 0 && s.ks == 0 && s.km == 0) continue;
+            const double nx2 = double(kin.nx) * kin.nx, ny2 = double(kin.ny) * kin.ny;
+            for (std::uint32_t q : {i, j}) {
+                stiffness_.kx[q] += s.kn * nx2 + s.ks * ny2;
+                stiffness_.ky[q] += s.kn * ny2 + s.ks * nx2;
+                stiffness_.kr[q] += s.ks * double(p.r[q]) * p.r[q] + s.km;
+            }
+        }
+        boundary_.add_stiffness(p, stiffness_.kx, stiffness_.ky, stiffness_.kr);
+        const auto& part = law.particle;
+        critical_ = critical_time_step(
+            stiffness_, n, [&](std::size_t q) { return p.mass(q); }, [&](std::size_t q) { return p.inertia(q); },
+            std::max(part.kn, part.ks), [&](std::size_t q) {
+                double km = 0;
+                if constexpr (contact_law::has_rolling)
+                    km = contact_law::rolling_part::stiffness(law.rolling, part.kn, double(p.r[q]));
+                return part.ks * double(p.r[q]) * p.r[q] + km;
+            });
+        switch (settings_.time_step.mode) {
+            case time_step_mode::automatic: dt_ = settings_.time_step.safety * critical_.dt; break;
+            case time_step_mode::fixed:
+                if (steps_ > 0 && dt_ > critical_.dt)
+                    throw simulation_error(steps_, fmt::format("fixed time_step.dt = {:.4g} s is above the stability "
+                                                               "bound: {}",
+                                                               dt_, critical_.describe()));
+                break;
+            case time_step_mode::fixed_unguarded: break;
+        }
+    }
+};
+
+}  // namespace mhbs

@@ -1,0 +1,23 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# Catch2's main is compiled once; every test executable links this object library.
+add_library(mhbs_catch_main OBJECT catch_main.cpp)
+target_link_libraries(mhbs_catch_main PUBLIC Catch2::Catch2)
+
+# One test executable per folder under tests/ (tests/<area>/*.cpp -> test_<area>).
+file(GLOB mhbs_test_areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(area IN LISTS mhbs_test_areas)
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "consumer" AND NOT area STREQUAL "compile_fail")
+    file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+    if(area_sources)
+      add_executable(test_${area} ${area_sources} $<TARGET_OBJECTS:mhbs_catch_main>)
+      target_link_libraries(test_${area} PRIVATE mhbs::mhbs mhbs_own_flags Catch2::Catch2)
+      target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      catch_discover_tests(test_${area} TEST_PREFIX "${area}: ")
+    endif()
+  endif()
+endforeach()
+
+add_subdirectory(compile_fail)
+add_subdirectory(consumer)
