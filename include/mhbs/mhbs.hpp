@@ -4,6 +4,8 @@
 #include "mhbs/boundary/periodic_box.hpp"
 #include "mhbs/boundary/rigid_walls.hpp"
 #include "mhbs/contact/contact_law.hpp"
+#include "mhbs/contact/hydrate_bond.hpp"
+#include "mhbs/hydrate/hydrate.hpp"
 #include "mhbs/core/error.hpp"
 #include "mhbs/core/state_hash.hpp"
 #include "mhbs/integrate/leapfrog.hpp"

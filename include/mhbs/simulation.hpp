@@ -19,11 +19,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "mhbs/boundary/concepts.hpp"
+#include "mhbs/contact/bond_log.hpp"
 #include "mhbs/contact/concepts.hpp"
 #include "mhbs/contact/kinematics.hpp"
 #include "mhbs/core/contact_store.hpp"
@@ -34,9 +36,7 @@
 #include "mhbs/integrate/concepts.hpp"
 #include "mhbs/neighbour/concepts.hpp"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+#include "mhbs/core/parallel.hpp"
 
 namespace mhbs {
 
@@ -104,6 +104,7 @@ public:
     void step() {
         if (needs_rebuild()) rebuild();
         compute_contact_forces();
+        if constexpr (contact_law::has_bond) collect_bond_failures();
         gather_forces();
         boundary_.apply(particles_);
         const scalar fastest2 = integrate();
@@ -159,6 +160,47 @@ public:
         return (unbalanced / double(particles_.size())) / (carried / double(loaded));
     }
 
+    // --- bonds (only in scenes with a bond part) -------------------------------------------
+
+    /// Forms bonds on every pair with a gap below l_cr, touching pairs included (spec section 3).
+    /// Call once, after consolidation; returns the number formed.
+    std::size_t form_bonds()
+        requires(contact_law::has_bond)
+    {
+        using bond = typename contact_law::bond_part;
+        rebuild(settings_.contact.bond.l_cr);
+        auto h = contacts_.history_columns();
+        std::size_t formed = 0;
+        for (std::size_t k = 0; k < contacts_.size(); ++k)
+            formed += bond::form(settings_.contact.bond, kinematics(contacts_.i[k], contacts_.j[k]),
+                                 h.data() + contact_law::bond_offset, k);
+        bonds_.formed += formed;
+        update_time_step();
+        return formed;
+    }
+
+    [[nodiscard]] const contact::bond_log& bonds() const noexcept
+        requires(contact_law::has_bond)
+    {
+        return bonds_;
+    }
+
+    /// Sets the progress variable stored with each bond failure (e.g. the axial strain).
+    void set_bond_tag(double tag) noexcept
+        requires(contact_law::has_bond)
+    {
+        bonds_.tag = tag;
+    }
+
+    [[nodiscard]] std::size_t intact_bonds() const noexcept
+        requires(contact_law::has_bond)
+    {
+        const auto* st = contacts_.history[contact_law::bond_offset + contact_law::bond_part::state].data();
+        std::size_t n = 0;
+        for (std::size_t k = 0; k < contacts_.size(); ++k) n += st[k] == scalar(1);
+        return n;
+    }
+
     /// Rebuilds contacts now with a wider margin (e.g. to find pairs across a gap for bonding).
     void rebuild(double extra_margin = 0.0) {
         const double margin = settings_.neighbours.skin + extra_margin;
@@ -186,6 +228,8 @@ private:
     double dt_ = 0, time_ = 0, r_min_ = 1;
     std::int64_t steps_ = 0, rebuilds_ = 0;
     bool force_rebuild_ = false;
+    struct no_log {};
+    [[no_unique_address]] std::conditional_t<contact_law::has_bond, contact::bond_log, no_log> bonds_;
 
     auto cold_history() const noexcept { return contacts_.history_columns(); }
 
@@ -238,7 +282,7 @@ private:
         const auto& law = settings_.contact;
         const std::size_t n = c.size();
         const auto& r = particles_.r;
-#pragma omp parallel for schedule(static)
+MHBS_OMP(omp parallel for schedule(static))
         for (std::size_t k = 0; k < n; ++k) {
             const std::uint32_t i = c.i[k], j = c.j[k];
             const auto kin = kinematics(i, j);
@@ -254,11 +298,23 @@ private:
         }
     }
 
+    void collect_bond_failures() {
+        using bond = typename contact_law::bond_part;
+        auto* mode = contacts_.history[contact_law::bond_offset + bond::mode].data();
+        for (std::size_t k = 0; k < contacts_.size(); ++k) {
+            if (!(mode[k] < scalar(0))) continue;
+            mode[k] = -mode[k];
+            const auto failure = static_cast<contact::bond_failure>(int(mode[k]));
+            ++bonds_.broken[std::size_t(failure)];
+            bonds_.events.push_back({contacts_.i[k], contacts_.j[k], failure, steps_, time_, bonds_.tag});
+        }
+    }
+
     void gather_forces() {
         auto& p = particles_;
         const auto& c = contacts_;
         const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
+MHBS_OMP(omp parallel for schedule(static))
         for (std::size_t q = 0; q < n; ++q) {
             scalar fx = 0, fy = 0, t = 0;
             for (std::uint32_t e = c.offsets[q]; e < c.offsets[q + 1]; ++e) {
@@ -283,11 +339,8 @@ private:
     scalar integrate() {
         scalar fastest2 = 0;
         const std::size_t n = particles_.size();
-        int blocks = 1;
-#ifdef _OPENMP
-        blocks = omp_get_max_threads();
-#endif
-#pragma omp parallel for schedule(static, 1) reduction(max : fastest2)
+        const int blocks = max_threads();
+MHBS_OMP(omp parallel for schedule(static, 1) reduction(max : fastest2))
         for (int b = 0; b < blocks; ++b) {
             const std::size_t lo = n * std::size_t(b) / std::size_t(blocks);
             const std::size_t hi = n * std::size_t(b + 1) / std::size_t(blocks);

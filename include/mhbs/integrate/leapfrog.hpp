@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstddef>
 
+#include "mhbs/core/parallel.hpp"
 #include "mhbs/core/particle_store.hpp"
 #include "mhbs/integrate/damping.hpp"
 
@@ -44,7 +45,7 @@ struct leapfrog {
         const S* __restrict im = p.inv_m.data();
         const S* __restrict ii = p.inv_inertia.data();
         S fastest = 0;
-#pragma omp simd reduction(max : fastest)
+MHBS_OMP(omp simd reduction(max : fastest))
         for (std::size_t k = begin; k < end; ++k) {
             const S m = S(1) / im[k];
             const S ax = Damping::apply(prm.damping, fx[k] + m * gx, vx[k]) * im[k];

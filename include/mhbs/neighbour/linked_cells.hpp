@@ -16,9 +16,7 @@
 #include "mhbs/core/particle_store.hpp"
 #include "mhbs/neighbour/brute_force.hpp"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+#include "mhbs/core/parallel.hpp"
 
 namespace mhbs::neighbour {
 
@@ -65,12 +63,9 @@ void cell_candidates(const particle_store<S>& p, const Boundary& box, double mar
         for (std::size_t k = 0; k < n; ++k) sorted[fill[cell_of[k]]++] = std::uint32_t(k);
     }
 
-    int blocks = 1;
-#ifdef _OPENMP
-    blocks = omp_get_max_threads();
-#endif
+    const int blocks = max_threads();
     std::vector<std::vector<particle_pair>> found(static_cast<std::size_t>(blocks));
-#pragma omp parallel for schedule(static, 1)
+MHBS_OMP(omp parallel for schedule(static, 1))
     for (int b = 0; b < blocks; ++b) {
         const std::size_t lo = n * std::size_t(b) / std::size_t(blocks);
         const std::size_t hi = n * std::size_t(b + 1) / std::size_t(blocks);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "mhbs/boundary/periodic_box.hpp"
+#include "mhbs/contact/hydrate_bond.hpp"
 #include "mhbs/scene/config.hpp"
 #include "mhbs/simulation.hpp"
 
@@ -21,5 +22,9 @@ template <class S = double>
 using periodic_frictional_scene =
     simulation<scene_config<S, contact::frictional_law, integrate::damped_leapfrog, neighbour::verlet_list,
                             boundary::periodic_box>>;
+
+/// Every touching pair and every pair across a gap below l_cr bonded by hydrate, between walls.
+template <class S = double>
+using mh_bonded_scene = simulation<scene_config<S, contact::mh_bonded_law>>;
 
 }  // namespace mhbs

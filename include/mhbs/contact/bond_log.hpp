@@ -1,0 +1,33 @@
+// Cold record of bond failures: which pair broke, how, when. Filled by a serial scan after the
+// force loop (in contact order, so deterministic); exists only in scenes with a bond part.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "mhbs/contact/hydrate_bond.hpp"
+
+namespace mhbs::contact {
+
+struct bond_event {
+    std::uint32_t i, j;
+    bond_failure mode;
+    std::int64_t step;
+    double time;
+    double tag;  // the protocol's progress variable at failure (the biaxial test sets eps_a)
+};
+
+struct bond_log {
+    std::size_t formed = 0;
+    std::array<std::int64_t, 5> broken{};  // by bond_failure value; [0] unused
+    std::vector<bond_event> events;
+    double tag = 0;  // copied into each event
+
+    [[nodiscard]] std::int64_t broken_total() const noexcept {
+        return broken[1] + broken[2] + broken[3] + broken[4];
+    }
+};
+
+}  // namespace mhbs::contact

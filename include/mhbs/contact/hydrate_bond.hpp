@@ -1,0 +1,183 @@
+// The MH bond part of the contact law (spec sections 3 and 4; Eq. 2, 5, 6, 8, 9).
+//
+// A bond lives in the contact store's history columns of its pair, so it is carried across
+// neighbour rebuilds like any history and costs nothing in a scene without this part. The kernel
+// is branch-light: the intact and debris laws are both evaluated and the state selects, so the
+// contact loop keeps one shape for bonded and unbonded rows. Envelope resistances are compared
+// without division (Fs^2 R_rb^2 + M^2 R_sb^2 >= R_sb^2 R_rb^2), so a vanishing resistance at
+// Fn_b -> -R_tb cannot produce 0/0.
+//
+// Sign convention (spec section 1): stored forces are what disc i receives; Fn_b > 0 compression.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "mhbs/contact/contact_law.hpp"
+#include "mhbs/contact/kinematics.hpp"
+#include "mhbs/contact/result.hpp"
+#include "mhbs/core/error.hpp"
+#include "mhbs/hydrate/envelope.hpp"
+#include "mhbs/hydrate/properties.hpp"
+
+namespace mhbs::contact {
+
+/// Failure modes of a bond (spec section 4), in the order the counters are reported.
+enum class bond_failure : std::uint8_t {
+    none = 0,
+    tension = 1,             // Fn_b < -R_tb
+    compression = 2,         // Fn_b > R_cb
+    shear_tension = 3,       // Eq. 8b with Fn_b < 0
+    shear_compression = 4,   // Eq. 8b with Fn_b >= 0
+};
+
+/// Bond state stored per contact.
+enum class bond_state : std::uint8_t { none = 0, intact = 1, debris = 2 };
+
+struct hydrate_bond {
+    static constexpr bool enabled = true;
+
+    // History columns (all scalars, so they share the store's layout and merge code).
+    enum column : std::size_t {
+        state = 0,   // bond_state
+        un0,         // u_n at formation (negative across a gap), Eq. 5d
+        kn,          // kn_b = B E / l_b, Eq. 6a
+        width,       // B = beta_b r, Eq. 6
+        fs,          // Fs_b, Eq. 5b
+        m,           // M_b, Eq. 5c
+        mode,        // bond_failure; negative while the failure is not yet logged
+        count
+    };
+    static constexpr std::size_t history_size = count;
+
+    struct parameters {
+        double E = 0.0;        // bond modulus (Pa), Eq. 11a
+        double sigma_c = 0.0;  // compressive strength (Pa), Eq. 11b
+        double sigma_t = 0.0;  // tensile strength (Pa), Eq. 11c
+        double mu_b = 0.5;     // bond friction, residual and Eq. 9c
+        double beta_b = 1.0;   // bond width coefficient, Table 3
+        double l_cr = 6.0e-4;  // critical bonding distance (m), Table 3
+        double l_min = 6.0e-5; // smallest bond thickness (m); spec choice 0.1 l_cr
+        envelope_parameters envelope = envelope_parameters_from_lcr(6.0e-4);
+
+        /// Bond parameters for a hydrate state; l_min < 0 picks the spec's default 0.1 l_cr.
+        static parameters from(const mh_properties& hydrate, double l_cr = 6.0e-4, double beta_b = 1.0,
+                               double l_min = -1.0, double mu_b = 0.5) {
+            parameters p;
+            p.E = hydrate.E;
+            p.sigma_c = hydrate.sigma_c;
+            p.sigma_t = hydrate.sigma_t;
+            p.l_cr = l_cr;
+            p.beta_b = beta_b;
+            p.l_min = l_min < 0 ? 0.1 * l_cr : l_min;
+            p.mu_b = mu_b;
+            p.envelope = envelope_parameters_from_lcr(l_cr);
+            p.validate();
+            return p;
+        }
+
+        void validate() const {
+            require_non_negative("bond.E", E);
+            require_non_negative("bond.sigma_c", sigma_c);
+            require_non_negative("bond.sigma_t", sigma_t);
+            require_non_negative("bond.mu_b", mu_b);
+            require_in_open("bond.beta_b", beta_b, 0.0, 2.0);
+            check_lcr(l_cr);
+            require_in_open_closed("bond.l_min", l_min, 0.0, l_cr, " m (0 < l_min <= l_cr)");
+        }
+    };
+
+    /// Bond thickness at formation, spec choice: l_b = max(gap, l_min).
+    static double thickness(const parameters& p, double un_at_formation) noexcept {
+        return std::max(-un_at_formation, p.l_min);
+    }
+
+    /// Forms a bond on row c when the gap is below l_cr (touching pairs included) and the hydrate
+    /// has stiffness. Returns whether it did.
+    template <class S>
+    static bool form(const parameters& p, const contact_kinematics<S>& k, S* const* h, std::size_t c) noexcept {
+        if (!(p.E > 0.0) || !(-double(k.un) < p.l_cr)) return false;
+        const double b = p.beta_b * double(k.r_common);
+        h[state][c] = S(double(bond_state::intact));
+        h[un0][c] = k.un;
+        h[width][c] = S(b);
+        h[kn][c] = S(b * p.E / thickness(p, double(k.un)));
+        h[fs][c] = S(0);
+        h[m][c] = S(0);
+        h[mode][c] = S(0);
+        return true;
+    }
+
+    template <class S>
+    static contact_force<S> apply(const parameters& p, const contact_kinematics<S>& k, S* const* h,
+                                  std::size_t c) noexcept {
+        const S st = h[state][c];
+        const bool intact = st == S(1);
+        const bool debris = st == S(2);
+        const S kn_b = h[kn][c];
+        const S ks_b = kn_b / S(1.5);                 // Eq. 6b
+        const S b = h[width][c];
+        const S km_b = kn_b * b * b / S(12);          // Eq. 6c
+        const S un_b = k.un - h[un0][c];              // Eq. 5d
+        const S fn_trial = kn_b * un_b;               // Eq. 5a
+        const S fs_trial = h[fs][c] + ks_b * k.dus;   // Eq. 5b
+        const S m_trial = h[m][c] - km_b * k.dtheta;  // Eq. 5c
+
+        // Eq. 8 on the intact bond's trial forces, resistances of Eq. 9.
+        const S r_tb = b * S(p.sigma_t), r_cb = b * S(p.sigma_c);
+        const S fn_env = std::clamp(fn_trial, -r_tb, r_cb);
+        const S r_sb = ::mhbs::shear_resistance<S>(fn_env, r_tb, r_cb, S(p.mu_b), S(p.envelope.g_s), S(p.envelope.f_s));
+        const S r_rb = ::mhbs::rolling_resistance<S>(fn_env, r_tb, r_cb, b, S(p.envelope.g_r), S(p.envelope.f_r));
+        const bool fails_tension = fn_trial < -r_tb;
+        const bool fails_compression = fn_trial > r_cb;
+        const S rs2 = r_sb * r_sb, rr2 = r_rb * r_rb;
+        const bool fails_shear = fs_trial * fs_trial * rr2 + m_trial * m_trial * rs2 >= rs2 * rr2;
+        const bond_failure failure = fails_tension       ? bond_failure::tension
+                                     : fails_compression ? bond_failure::compression
+                                     : fails_shear       ? (fn_trial < S(0) ? bond_failure::shear_tension
+                                                                            : bond_failure::shear_compression)
+                                                         : bond_failure::none;
+
+        // Debris after failure (spec choice): compression only, residual friction and moment caps.
+        const bool residual = debris || (intact && failure != bond_failure::none);
+        const S fn_debris = std::max(S(0), fn_trial);
+        const S fs_debris = std::clamp(fs_trial, -S(p.mu_b) * fn_debris, S(p.mu_b) * fn_debris);
+        const S m_cap = fn_debris * b / S(6);
+        const S m_debris = std::clamp(m_trial, -m_cap, m_cap);
+        // Deleted for good after a tension failure or once the debris separates (un_b <= 0).
+        const bool deleted = (intact && failure == bond_failure::tension) || (residual && !(un_b > S(0)));
+
+        contact_force<S> f{S(0), S(0), S(0)};
+        if (intact && failure == bond_failure::none) {
+            f = {fn_trial, fs_trial, m_trial};
+        } else if (residual && !deleted) {
+            f = {fn_debris, fs_debris, m_debris};
+        }
+        if (intact && failure != bond_failure::none) h[mode][c] = -S(double(failure));
+        h[state][c] = deleted ? S(0) : (residual ? S(2) : st);
+        h[fs][c] = f.fs;
+        h[m][c] = f.m;
+        return f;
+    }
+
+    /// Stiffness of an intact or debris bond (Eq. 6), for the time-step guard.
+    template <class S>
+    static contact_stiffness stiffness(const parameters&, const S* const* h, std::size_t c) noexcept {
+        if (h[state][c] == S(0)) return {};
+        const double kn_b = h[kn][c], b = h[width][c];
+        return {kn_b, kn_b / 1.5, kn_b * b * b / 12.0};
+    }
+
+    /// A pair with an intact bond or debris keeps its row whatever the distance.
+    template <class S>
+    static bool keeps_alive(const S* const* h, std::size_t c) noexcept {
+        return h[state][c] != S(0);
+    }
+};
+
+/// The MH-bonded law: linear + Coulomb + rolling particle part, plus the hydrate bond (Eq. 2).
+using mh_bonded_law = contact_law<linear_coulomb, rolling_resistance, hydrate_bond>;
+
+}  // namespace mhbs::contact
