@@ -6,8 +6,8 @@
 #include <catch2/catch.hpp>
 
 #include "mhbs/hydrate/phase_distance.hpp"
+#include "hydrate/check_invalid.hpp"
 
-using Catch::Matchers::Contains;
 using mhbs::paper_phase;
 using mhbs::phase_region;
 using mhbs::signed_phase;
@@ -131,17 +131,18 @@ TEST_CASE("equilibrium temperature at 10 MPa and the inverse pair", "[hydrate][p
 TEST_CASE("phase inputs outside the fit's domain are refused", "[hydrate][phase][validation]") {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     // A temperature in Celsius is the likely mistake below 200 K.
-    CHECK_THROWS_WITH(mhbs::phase_distance<signed_phase>(10.0, 5e6), Contains("temperature T") && Contains("Celsius"));
-    CHECK_THROWS_WITH(mhbs::phase_distance<signed_phase>(199.99, 5e6), Contains("temperature T"));
-    CHECK_THROWS_WITH(mhbs::phase_distance<signed_phase>(330.01, 5e6), Contains("temperature T"));
-    CHECK_THROWS_WITH(mhbs::phase_distance<signed_phase>(nan, 5e6), Contains("temperature T"));
-    CHECK_THROWS_WITH(mhbs::phase_region_at(350.0, 5e6), Contains("temperature T"));
-    CHECK_THROWS_WITH(mhbs::equilibrium_pressure(150.0), Contains("temperature T"));
-    CHECK_THROWS_WITH(mhbs::phase_distance<paper_phase>(274.0, -1.0), Contains("sigma_w"));
-    CHECK_THROWS_WITH(mhbs::phase_distance<paper_phase>(274.0, 100e6 + 1.0), Contains("sigma_w"));
-    CHECK_THROWS_WITH(mhbs::phase_distance<paper_phase>(274.0, nan), Contains("sigma_w"));
-    CHECK_THROWS_WITH(mhbs::phase_region_at(274.0, -1.0), Contains("sigma_w"));
-    CHECK_THROWS_WITH(mhbs::equilibrium_temperature(2e8), Contains("sigma_w"));
+    CHECK_INVALID(mhbs::phase_distance<signed_phase>(10.0, 5e6), "temperature T");
+    CHECK_INVALID(mhbs::phase_distance<signed_phase>(10.0, 5e6), "Celsius");
+    CHECK_INVALID(mhbs::phase_distance<signed_phase>(199.99, 5e6), "temperature T");
+    CHECK_INVALID(mhbs::phase_distance<signed_phase>(330.01, 5e6), "temperature T");
+    CHECK_INVALID(mhbs::phase_distance<signed_phase>(nan, 5e6), "temperature T");
+    CHECK_INVALID(mhbs::phase_region_at(350.0, 5e6), "temperature T");
+    CHECK_INVALID(mhbs::equilibrium_pressure(150.0), "temperature T");
+    CHECK_INVALID(mhbs::phase_distance<paper_phase>(274.0, -1.0), "sigma_w");
+    CHECK_INVALID(mhbs::phase_distance<paper_phase>(274.0, 100e6 + 1.0), "sigma_w");
+    CHECK_INVALID(mhbs::phase_distance<paper_phase>(274.0, nan), "sigma_w");
+    CHECK_INVALID(mhbs::phase_region_at(274.0, -1.0), "sigma_w");
+    CHECK_INVALID(mhbs::equilibrium_temperature(2e8), "sigma_w");
     // The ends of the domain are valid.
     CHECK_NOTHROW(mhbs::phase_distance<paper_phase>(200.0, 0.0));
     CHECK_NOTHROW(mhbs::phase_distance<paper_phase>(330.0, 100e6));
