@@ -122,13 +122,15 @@ public:
         }
     }
 
-    /// Translational stiffness per degree of freedom that walls add to touching discs.
+    /// Translational stiffness per degree of freedom that walls add to discs near them. Every disc
+    /// of the near-wall list counts, touching or not: any disc that can reach a wall before the
+    /// next rebuild is in that list, and a wall is far stiffer than a disc contact.
     template <class S>
     void add_stiffness(const particle_store<S>& p, std::vector<double>& kx, std::vector<double>& ky,
                        std::vector<double>&) const {
         for (const auto& e : near_) {
             const auto c = detail::closest_on_segment(walls[e.wall], double(p.x[e.particle]), double(p.y[e.particle]));
-            if (double(p.r[e.particle]) - c.distance < 0 || c.distance <= 0) continue;
+            if (c.distance <= 0) continue;
             const double nx = c.dx / c.distance, ny = c.dy / c.distance;
             kx[e.particle] += walls[e.wall].kn * nx * nx;
             ky[e.particle] += walls[e.wall].kn * ny * ny;

@@ -1,0 +1,241 @@
+// Specimen generation by multi-layer under-compaction (Jiang 2003 after Ladd 1978; spec section 8).
+//
+// Layers are made bottom-up. Each layer's discs are dropped at random, without overlap, into a
+// loose band above the layers already made, and the top wall compacts the whole column to
+//   h_i = (H / N) ((i - 1) + (1 + U_i)),   U_i = U_1 - (U_1 - U_N) (i - 1) / (N - 1),  U_N = 0.
+// A lower layer is left under-compacted because later layers compact it further, which evens out
+// the void ratio over the height. The number of discs follows from the target planar void ratio,
+// e_p = W H / A_solid - 1, so when the last wall position is H the whole specimen has the target
+// void ratio by construction; what generation has to achieve is a packing that fits that height
+// without large overlaps, and even layers. Generation is quasi-static bookkeeping, not physics of
+// the test, so it uses density scaling and low friction (friction 0 gives denser packings).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "mhbs/boundary/rigid_walls.hpp"
+#include "mhbs/core/error.hpp"
+#include "mhbs/core/packing.hpp"
+#include "mhbs/scene/scenes.hpp"
+#include "mhbs/specimen/band_area.hpp"
+#include "mhbs/specimen/size_distribution.hpp"
+
+namespace mhbs::specimen {
+
+struct generation_settings {
+    double width = 0.82;       // specimen width W (m), Table 3
+    double height = 1.64;      // specimen height H (m), Table 3
+    double void_ratio = 0.27;  // target planar void ratio e_p, Table 3
+    size_distribution psd = size_distribution::uniform();
+    int layers = 5;                 // N
+    double under_compaction = 0.0;  // U_1 (with equal-area layers and no gravity, 0 gave the most even layers)
+    double friction = 0.0;          // inter-particle friction while generating (0: densest, most even)
+    double density = 2600.0;        // rho_s (kg/m^3)
+    double density_scaling = 100.0; // mass scaling while generating (quasi-static, faster)
+    int compaction_steps = 3000;    // steps for the top wall's travel per layer
+    int relax_steps = 3000;         // at most this many steps to settle each layer
+    std::uint64_t seed = 1;
+    int threads = 0;
+
+    /// Width and height (aspect 1:2) for about n discs at the distribution and void ratio.
+    static generation_settings for_particles(std::size_t n, double void_ratio = 0.27,
+                                             size_distribution psd = size_distribution::uniform()) {
+        require_in_closed("particles", double(n), 50.0, 1.0e6);
+        generation_settings s;
+        s.psd = psd;
+        s.void_ratio = void_ratio;
+        const double area = double(n) * psd.mean_area() * (1.0 + void_ratio);
+        s.width = std::sqrt(area / 2.0);
+        s.height = 2.0 * s.width;
+        return s;
+    }
+
+    /// Smallest planar void ratio accepted: random packings of polydisperse frictionless discs
+    /// jam near a packing fraction of 0.84 (e_p about 0.19); denser targets are refused up front.
+    static constexpr double void_ratio_min = 0.19;
+    static constexpr double void_ratio_max = 1.0;
+
+    void validate() const {
+        require_positive("specimen.width", width);
+        require_positive("specimen.height", height);
+        require_in_closed("specimen.void_ratio", void_ratio, void_ratio_min, void_ratio_max,
+                          " (denser targets are unreachable for random disc packings)");
+        require_in_closed("specimen.layers", layers, 1, 50);
+        require_in_half_open("specimen.under_compaction", under_compaction, 0.0, 1.0);
+        require_non_negative("specimen.friction", friction);
+        require_positive("specimen.density", density);
+        require_positive("specimen.density_scaling", density_scaling);
+        require_positive("specimen.compaction_steps", compaction_steps);
+        require_positive("specimen.relax_steps", relax_steps);
+        if (width < 4 * psd.d_max() || height < 4 * psd.d_max())
+            throw invalid_parameter("specimen.width", width,
+                                    fmt::format(">= 4 d_max ({} m) in both directions", 4 * psd.d_max()));
+    }
+
+    [[nodiscard]] std::size_t particle_count() const noexcept {
+        return std::size_t(std::llround(width * height / ((1.0 + void_ratio) * psd.mean_area())));
+    }
+};
+
+struct generated_specimen {
+    packing discs;                        // at rest between the walls of the box [0, W] x [0, H]
+    std::vector<double> layer_void_ratios;  // of the N equal-height bands, bottom to top
+    double void_ratio = 0;                // W H / solid area - 1
+    double max_overlap = 0;               // largest disc-disc overlap / mean radius
+    double mean_radius = 0;
+    std::int64_t steps = 0;
+};
+
+/// Called after each layer: (layer index from 1, layers, steps so far).
+using generation_progress = std::function<void(int, int, std::int64_t)>;
+
+namespace detail {
+
+/// Random non-overlapping placement of discs in [0, W] x [y0, y0 + h), growing h if crowded.
+inline void drop_layer(packing& p, const std::vector<double>& radii, double width, double y0, double& h,
+                       std::mt19937_64& rng) {
+    const std::size_t first = p.size();
+    auto uniform = [&rng](double a, double b) { return a + (b - a) * (double(rng() >> 11) * 0x1.0p-53); };
+    for (const double r : radii) {
+        for (int attempt = 0;; ++attempt) {
+            if (attempt > 0 && attempt % 500 == 0) h *= 1.1;
+            const double x = uniform(r, width - r), y = uniform(y0 + r, y0 + h - r);
+            bool free = true;
+            for (std::size_t k = first; k < p.size() && free; ++k) {
+                const double dx = p.x[k] - x, dy = p.y[k] - y, reach = p.r[k] + r;
+                free = dx * dx + dy * dy >= reach * reach;
+            }
+            if (free) {
+                p.add(x, y, r);
+                break;
+            }
+        }
+    }
+}
+
+inline std::vector<double> band_void_ratios(const packing& p, double width, double height, int bands) {
+    std::vector<double> e(static_cast<std::size_t>(bands));
+    for (int b = 0; b < bands; ++b) {
+        const double lo = height * b / bands, hi = height * (b + 1) / bands;
+        double solid = 0;
+        for (std::size_t k = 0; k < p.size(); ++k) solid += disc_area_in_band(p.y[k], p.r[k], lo, hi);
+        e[std::size_t(b)] = width * (hi - lo) / solid - 1.0;
+    }
+    return e;
+}
+
+}  // namespace detail
+
+inline generated_specimen generate_specimen(const generation_settings& s, const generation_progress& progress = {}) {
+    s.validate();
+    const std::size_t n = s.particle_count();
+    std::mt19937_64 rng(s.seed);
+    const std::vector<double> radii = s.psd.sample_radii(n, rng);
+    // The height that gives the target void ratio exactly for the radii drawn (W kept).
+    double solid_area = 0;
+    for (double r : radii) solid_area += std::numbers::pi * r * r;
+    const double height = (1.0 + s.void_ratio) * solid_area / s.width;
+
+    // Every layer gets the same solid area (largest discs first, each to the layer with the least
+    // area so far), so equal layer heights mean equal layer void ratios; the order within a layer
+    // stays random.
+    std::vector<std::vector<double>> layer_of(static_cast<std::size_t>(s.layers));
+    {
+        std::vector<std::size_t> order(n);
+        for (std::size_t k = 0; k < n; ++k) order[k] = k;
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return radii[a] > radii[b]; });
+        std::vector<double> area(static_cast<std::size_t>(s.layers), 0.0);
+        std::vector<std::vector<std::size_t>> members(static_cast<std::size_t>(s.layers));
+        for (std::size_t k : order) {
+            const auto target = std::size_t(std::min_element(area.begin(), area.end()) - area.begin());
+            area[target] += radii[k] * radii[k];
+            members[target].push_back(k);
+        }
+        for (std::size_t l = 0; l < members.size(); ++l) {
+            std::sort(members[l].begin(), members[l].end());  // back to the random draw order
+            for (std::size_t k : members[l]) layer_of[l].push_back(radii[k]);
+        }
+    }
+
+    using scene = frictional_scene<double>;
+    scene::settings sim_settings;
+    sim_settings.contact.particle.mu = s.friction;
+    sim_settings.density = s.density;
+    sim_settings.time_step.density_scaling = s.density_scaling;
+    sim_settings.threads = s.threads;
+
+    generated_specimen out;
+    packing p;
+    const int layers = s.layers;
+    double previous_target = 0;
+    for (int layer = 1; layer <= layers; ++layer) {
+        const std::vector<double>& layer_radii = layer_of[std::size_t(layer - 1)];
+        double layer_solid = 0;
+        for (double r : layer_radii) layer_solid += std::numbers::pi * r * r;
+
+        const double u = layers > 1 ? s.under_compaction * (1.0 - double(layer - 1) / double(layers - 1)) : 0.0;
+        const double target = height / layers * ((layer - 1) + (1.0 + u));
+        const double base = previous_target;
+        previous_target = target;
+        double loose = layer_solid / (s.width * 0.4);  // a loose band, packing fraction about 0.4
+        detail::drop_layer(p, layer_radii, s.width, base, loose, rng);
+        const double top = base + loose;
+
+        scene sim(sim_settings, boundary::rigid_walls::box(0.0, 0.0, s.width, std::max(top, target)), p);
+        auto& lid = sim.boundary().walls[2];
+        const double travel = std::max(0.0, lid.y0 - target);
+        const double speed = travel / (double(s.compaction_steps) * sim.dt());
+        lid.vy = lid.vx = 0;
+        lid.vy = -speed;
+        while (lid.y0 - speed * sim.dt() > target) sim.step();
+        lid.vy = 0;
+        const double shift = target - lid.y0;
+        lid.y0 += shift;
+        lid.y1 += shift;
+        sim.invalidate_contacts();
+        for (int k = 0; k < s.relax_steps; ++k) {
+            sim.step();
+            if (k > 100 && k % 50 == 0 && sim.unbalanced_force_ratio() < 1e-3) break;
+        }
+        out.steps += sim.step_count();
+        for (std::size_t k = 0; k < p.size(); ++k) {
+            p.x[k] = sim.particles().x[k];
+            p.y[k] = sim.particles().y[k];
+        }
+        if (progress) progress(layer, layers, out.steps);
+    }
+
+    p.box_x0 = 0;
+    p.box_y0 = 0;
+    p.box_x1 = s.width;
+    p.box_y1 = height;
+    double solid = 0, rsum = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        solid += std::numbers::pi * p.r[k] * p.r[k];
+        rsum += p.r[k];
+    }
+    out.mean_radius = rsum / double(p.size());
+    out.void_ratio = s.width * height / solid - 1.0;
+    out.layer_void_ratios = detail::band_void_ratios(p, s.width, height, layers);
+    // Largest overlap, through the reference search (cold path, once).
+    std::vector<particle_pair> pairs;
+    particle_store<double> store;
+    for (std::size_t k = 0; k < p.size(); ++k) store.add(p.x[k], p.y[k], p.r[k], 1.0);
+    neighbour::linked_cells::candidates(store, boundary::rigid_walls{}, 0.0, pairs);
+    for (const auto& pr : pairs) {
+        const double d = std::hypot(p.x[pr.j] - p.x[pr.i], p.y[pr.j] - p.y[pr.i]);
+        out.max_overlap = std::max(out.max_overlap, (p.r[pr.i] + p.r[pr.j] - d) / out.mean_radius);
+    }
+    out.discs = std::move(p);
+    return out;
+}
+
+}  // namespace mhbs::specimen
