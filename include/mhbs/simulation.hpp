@@ -282,7 +282,7 @@ private:
         const auto& law = settings_.contact;
         const std::size_t n = c.size();
         const auto& r = particles_.r;
-MHBS_OMP(omp parallel for schedule(static))
+MHBS_OMP(omp parallel for schedule(static) if (n >= parallel_threshold))
         for (std::size_t k = 0; k < n; ++k) {
             const std::uint32_t i = c.i[k], j = c.j[k];
             const auto kin = kinematics(i, j);
@@ -314,7 +314,7 @@ MHBS_OMP(omp parallel for schedule(static))
         auto& p = particles_;
         const auto& c = contacts_;
         const std::size_t n = p.size();
-MHBS_OMP(omp parallel for schedule(static))
+MHBS_OMP(omp parallel for schedule(static) if (n >= parallel_threshold))
         for (std::size_t q = 0; q < n; ++q) {
             scalar fx = 0, fy = 0, t = 0;
             for (std::uint32_t e = c.offsets[q]; e < c.offsets[q + 1]; ++e) {
@@ -340,7 +340,7 @@ MHBS_OMP(omp parallel for schedule(static))
         scalar fastest2 = 0;
         const std::size_t n = particles_.size();
         const int blocks = max_threads();
-MHBS_OMP(omp parallel for schedule(static, 1) reduction(max : fastest2))
+MHBS_OMP(omp parallel for schedule(static, 1) reduction(max : fastest2) if (n >= parallel_threshold))
         for (int b = 0; b < blocks; ++b) {
             const std::size_t lo = n * std::size_t(b) / std::size_t(blocks);
             const std::size_t hi = n * std::size_t(b + 1) / std::size_t(blocks);
@@ -392,6 +392,10 @@ MHBS_OMP(omp parallel for schedule(static, 1) reduction(max : fastest2))
                     km = contact_law::rolling_part::stiffness(law.rolling, part.kn, double(p.r[q]));
                 return part.ks * double(p.r[q]) * p.r[q] + km;
             });
+        if constexpr (requires(const boundary_type& b) { b.critical_time_step(); }) {
+            const critical_step own = boundary_.critical_time_step();
+            if (own.dt < critical_.dt) critical_ = own;
+        }
         switch (settings_.time_step.mode) {
             case time_step_mode::automatic: dt_ = settings_.time_step.safety * critical_.dt; break;
             case time_step_mode::fixed:

@@ -1,6 +1,8 @@
 // OpenMP pragmas that vanish cleanly (no unknown-pragma warning) when OpenMP is off.
 #pragma once
 
+#include <cstddef>
+
 #ifdef _OPENMP
 #include <omp.h>
 #define MHBS_OMP(directive) _Pragma(#directive)
@@ -9,6 +11,11 @@
 #endif
 
 namespace mhbs {
+
+/// Below this many items a loop runs on one thread: waking a team costs more than the work, and on
+/// a shared machine a waiting thread can stall the step (measured: 13 s instead of 1.2 s for a
+/// 1,500-disc generation with 2 threads on a loaded 2-core machine).
+inline constexpr std::size_t parallel_threshold = 2048;
 
 /// Threads an OpenMP region will use (1 without OpenMP).
 inline int max_threads() noexcept {

@@ -47,9 +47,11 @@ struct critical_step {
     std::size_t particle = 0;
     double stiffness = 0;    // K_t (N/m) or K_r (N m/rad) of that particle
     bool rotational = false;
+    bool boundary_disc = false;  // set by a boundary's own discs (membrane chain)
 
     [[nodiscard]] std::string describe() const {
-        return fmt::format("dt_crit = {:.4g} s, set by particle {} ({} stiffness {:.4g} {})", dt, particle,
+        return fmt::format("dt_crit = {:.4g} s, set by {} {} ({} stiffness {:.4g} {})", dt,
+                           boundary_disc ? "boundary disc" : "particle", particle,
                            rotational ? "rotational" : "translational", stiffness, rotational ? "N m/rad" : "N/m");
     }
 };

@@ -63,7 +63,7 @@ void cell_candidates(const particle_store<S>& p, const Boundary& box, double mar
         for (std::size_t k = 0; k < n; ++k) sorted[fill[cell_of[k]]++] = std::uint32_t(k);
     }
 
-    const int blocks = max_threads();
+    const int blocks = n >= parallel_threshold ? max_threads() : 1;
     std::vector<std::vector<particle_pair>> found(static_cast<std::size_t>(blocks));
 MHBS_OMP(omp parallel for schedule(static, 1))
     for (int b = 0; b < blocks; ++b) {
