@@ -95,9 +95,12 @@ struct hydrate_bond {
     }
 
     /// Forms a bond on row c when the gap is below l_cr (touching pairs included) and the hydrate
-    /// has stiffness. Returns whether it did.
+    /// has stiffness. Returns whether it did. A row that holds or held a bond is left alone: bonds
+    /// form once (spec section 3), so forming again neither resets an intact bond's u_n0 nor heals
+    /// debris or a failed bond whose row survived.
     template <class S>
     static bool form(const parameters& p, const contact_kinematics<S>& k, S* const* h, std::size_t c) noexcept {
+        if (h[state][c] != S(0) || h[mode][c] != S(0)) return false;
         if (!(p.E > 0.0) || !(-double(k.un) < p.l_cr)) return false;
         const double b = p.beta_b * double(k.r_common);
         h[state][c] = S(double(bond_state::intact));
