@@ -1,0 +1,145 @@
+// biaxial: the researcher's main job. Builds a specimen, consolidates it under a confining
+// pressure, bonds it with hydrate for (T, sigma_w), shears it, and writes the results folder
+// (history.csv, summary.json, pictures) as it goes.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "common/arguments.hpp"
+#include "mhbs/protocol/biaxial_pictures.hpp"
+#include "mhbs/protocol/biaxial_output.hpp"
+#include "mhbs/protocol/biaxial_test.hpp"
+
+namespace {
+
+using mhbs_examples::arguments;
+using mhbs_examples::usage_error;
+
+arguments make_arguments() {
+    return arguments(
+        "biaxial",
+        "Biaxial test of a methane-hydrate-bonded DEM specimen (mhbs). Defaults: 1,500 discs (about 205 x 410 mm),\n"
+        "274 K, 10 MPa water pressure, 1 MPa confining, strain rate 1 1/s (inertial number ~4e-4, quasi-static),\n"
+        "sheared to 15 % axial strain.",
+        {
+            {"temperature", "K", "temperature T (200-330 K; default 274)", false},
+            {"water-pressure", "Pa", "pore water pressure sigma_w (0-100e6 Pa; default 10e6)", false},
+            {"confining", "Pa", "effective confining pressure sigma_3 (default 1e6)", false},
+            {"particles", "N", "number of discs; sets the specimen size at aspect 1:2 (default 1500)", false},
+            {"void-ratio", "e", "target planar void ratio (0.19-1; default 0.27)", false},
+            {"strain-rate", "1/s", "axial strain rate of the shear stage (default 1; the source used 8.33e-4)", false},
+            {"max-strain", "eps", "axial strain at which shearing stops (default 0.15)", false},
+            {"sample-strain", "eps", "axial strain between history rows (default 5e-4)", false},
+            {"dt", "s|auto", "time step: a fixed value (refused above the stability bound) or auto (default)", false},
+            {"dt-safety", "f", "automatic time step as this fraction of dt_crit (default 0.8)", false},
+            {"density-scaling", "F", "multiply masses and inertias by F (quasi-static runs; default 1)", false},
+            {"seed", "n", "random seed of specimen generation (default 1)", false},
+            {"no-bonds", "", "the same specimen, unbonded", true},
+            {"phase", "paper|signed", "phase-distance policy of the hydrate properties (default paper)", false},
+            {"packing", "FILE", "read the specimen from a packing file instead of generating it", false},
+            {"out", "DIR", "results folder (default out/biaxial)", false},
+            {"threads", "N", "OpenMP threads (default: all cores)", false},
+            {"quiet", "", "no progress output", true},
+        });
+}
+
+mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
+    mhbs::protocol::biaxial_settings s;
+    const auto particles = a.integer("particles", 1500);
+    if (particles < 50 || particles > 1000000)
+        throw mhbs::invalid_parameter("--particles", double(particles), "[50, 1000000]");
+    s.specimen = mhbs::specimen::generation_settings::for_particles(std::size_t(particles), a.number("void-ratio", 0.27));
+    s.specimen.seed = std::uint64_t(a.integer("seed", 1));
+    s.temperature = a.number("temperature", 274.0);
+    s.water_pressure = a.number("water-pressure", 10.0e6);
+    s.confining = a.number("confining", 1.0e6);
+    s.strain_rate = a.number("strain-rate", 1.0);
+    s.max_strain = a.number("max-strain", 0.15);
+    s.sample_strain = a.number("sample-strain", 5.0e-4);
+    s.bonds = !a.has("no-bonds");
+    const std::string phase = a.text("phase", "paper");
+    if (phase == "paper") s.phase = mhbs::protocol::phase_choice::paper;
+    else if (phase == "signed") s.phase = mhbs::protocol::phase_choice::signed_;
+    else throw usage_error(fmt::format("--phase must be 'paper' or 'signed', got '{}'", phase));
+    const std::string dt = a.text("dt", "auto");
+    if (dt != "auto") {
+        s.time_step.mode = mhbs::time_step_mode::fixed;
+        s.time_step.dt = a.number("dt", 0.0);
+    }
+    s.time_step.safety = a.number("dt-safety", 0.8);
+    s.time_step.density_scaling = a.number("density-scaling", 1.0);
+    s.packing_file = a.text("packing", "");
+    s.threads = int(a.integer("threads", 0));
+    s.specimen.threads = s.threads;
+    return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    arguments args = make_arguments();
+    mhbs::protocol::biaxial_settings settings;
+    std::string out;
+    try {
+        args.parse(argc, argv);
+        if (args.help()) {
+            fmt::print("{}", args.usage());
+            return 0;
+        }
+        settings = settings_from(args);
+        out = args.text("out", "out/biaxial");
+        settings.validate();
+    } catch (const usage_error& e) {
+        fmt::print(stderr, "biaxial: {}\n", e.what());
+        return 2;
+    } catch (const mhbs::invalid_parameter& e) {
+        fmt::print(stderr, "biaxial: {}\n", e.what());
+        return 2;
+    }
+    const bool quiet = args.has("quiet");
+    try {
+        mhbs::protocol::biaxial_test test(settings);  // checks the hydrate state before any work
+        mhbs::protocol::biaxial_output output(out, settings);
+        mhbs::protocol::attach_pictures(output);
+        mhbs::protocol::biaxial_observer terminal;
+        if (!quiet) {
+            terminal.log = [](const std::string& stage, const std::string& msg) {
+                fmt::print(stderr, "[{}] {}\n", stage, msg);
+            };
+            terminal.progress = [](const std::string& stage, double fraction, const mhbs::protocol::biaxial_sample& m,
+                                   double steps_per_second, double seconds_left) {
+                if (stage == "shear")
+                    fmt::print(stderr, "[shear] eps_a {:6.2f} %  q {:8.1f} kPa  eps_v {:6.2f} %  broken {:6d}  {:8.0f} steps/s  "
+                                       "{:5.0f} s left ({:3.0f} %)\n",
+                               100 * m.eps_a, m.q / 1e3, 100 * m.eps_v,
+                               m.broken[0] + m.broken[1] + m.broken[2] + m.broken[3], steps_per_second, seconds_left,
+                               100 * fraction);
+                else
+                    fmt::print(stderr, "[{}] step {:8d}  platen {:8.1f} kPa  unbalanced {:8.2e}  {:8.0f} steps/s\n", stage,
+                               m.step, m.sigma_1 / 1e3, m.unbalanced_ratio, steps_per_second);
+            };
+        }
+        const auto res = test.run(output.observer(terminal));
+        output.finish(res);
+        fmt::print("peak q {:.1f} kPa at eps_a {:.2f} %, residual q {:.1f} kPa, bonds {} initial / {} broken "
+                   "(tension {}, compression {}, shear-tension {}, shear-compression {}), {} steps in {:.1f} s "
+                   "({:.0f} steps/s)\n",
+                   res.peak_q / 1e3, 100 * res.eps_a_at_peak, res.residual_q / 1e3, res.bonds_initial,
+                   res.history.back().broken[0] + res.history.back().broken[1] + res.history.back().broken[2] +
+                       res.history.back().broken[3],
+                   res.history.back().broken[0], res.history.back().broken[1], res.history.back().broken[2],
+                   res.history.back().broken[3], res.steps, res.wall_seconds, double(res.steps) / res.wall_seconds);
+        fmt::print("results in {}/ (history.csv, summary.json, stress_strain.png, specimen_O.png, specimen_B.png, "
+                   "specimen_E.png)\n",
+                   out);
+    } catch (const mhbs::invalid_parameter& e) {
+        fmt::print(stderr, "biaxial: {}\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "biaxial: run stopped: {}\n", e.what());
+        return 1;
+    }
+    return 0;
+}

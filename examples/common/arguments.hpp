@@ -1,0 +1,103 @@
+// Command-line options for the example programs: `--name value` and `--flag`, each declared with
+// a help line. Unknown options and bad numbers are errors that name the option (exit code 2).
+#pragma once
+
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+namespace mhbs_examples {
+
+class usage_error : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class arguments {
+public:
+    struct option {
+        std::string name, value_hint, help;
+        bool flag;
+    };
+
+    arguments(std::string program, std::string summary, std::vector<option> options)
+        : program_(std::move(program)), summary_(std::move(summary)), options_(std::move(options)) {
+        options_.push_back({"help", "", "show this help", true});
+    }
+
+    /// Parses argv; throws usage_error on anything it does not know.
+    void parse(int argc, char** argv) {
+        for (int k = 1; k < argc; ++k) {
+            std::string a = argv[k];
+            if (a.rfind("--", 0) != 0) throw usage_error(fmt::format("unexpected argument '{}'", a));
+            a = a.substr(2);
+            std::string value;
+            bool has_value = false;
+            if (auto eq = a.find('='); eq != std::string::npos) {
+                value = a.substr(eq + 1);
+                a = a.substr(0, eq);
+                has_value = true;
+            }
+            const option* o = find(a);
+            if (!o) throw usage_error(fmt::format("unknown option --{} (see --help)", a));
+            if (o->flag) {
+                values_[a] = "1";
+                continue;
+            }
+            if (!has_value) {
+                if (k + 1 >= argc) throw usage_error(fmt::format("--{} needs a value ({})", a, o->value_hint));
+                value = argv[++k];
+            }
+            values_[a] = value;
+        }
+    }
+
+    [[nodiscard]] bool help() const { return has("help"); }
+    [[nodiscard]] bool has(const std::string& name) const { return values_.count(name) > 0; }
+
+    [[nodiscard]] std::string text(const std::string& name, const std::string& fallback) const {
+        auto it = values_.find(name);
+        return it == values_.end() ? fallback : it->second;
+    }
+
+    [[nodiscard]] double number(const std::string& name, double fallback) const {
+        auto it = values_.find(name);
+        if (it == values_.end()) return fallback;
+        char* end = nullptr;
+        const double v = std::strtod(it->second.c_str(), &end);
+        if (end == it->second.c_str() || *end != '\0')
+            throw usage_error(fmt::format("--{} expects a number, got '{}'", name, it->second));
+        return v;
+    }
+
+    [[nodiscard]] long long integer(const std::string& name, long long fallback) const {
+        const double v = number(name, double(fallback));
+        if (v != double((long long)v)) throw usage_error(fmt::format("--{} expects a whole number, got '{}'", name, text(name, "")));
+        return (long long)v;
+    }
+
+    [[nodiscard]] std::string usage() const {
+        std::string s = fmt::format("{}\n\nusage: {} [options]\n\noptions:\n", summary_, program_);
+        for (const auto& o : options_) {
+            const std::string left = o.flag ? fmt::format("--{}", o.name) : fmt::format("--{} {}", o.name, o.value_hint);
+            s += fmt::format("  {:<30} {}\n", left, o.help);
+        }
+        return s;
+    }
+
+private:
+    std::string program_, summary_;
+    std::vector<option> options_;
+    std::map<std::string, std::string> values_;
+
+    const option* find(const std::string& name) const {
+        for (const auto& o : options_)
+            if (o.name == name) return &o;
+        return nullptr;
+    }
+};
+
+}  // namespace mhbs_examples

@@ -1,0 +1,359 @@
+// Biaxial boundary with flexible side membranes (spec section 7).
+//
+// Top and bottom platens are rigid frictionless walls. Each side is a chain of boundary discs
+// (diameter d_min of the specimen) that the specimen pushes outward and the confining pressure
+// pushes inward:
+//   F_i = sigma_3 |x_{i+1} - x_{i-1}| / 2 along the inward normal of the segment i-1 -> i+1,
+// with the end discs using their single segment. The sum telescopes: the horizontal membrane forces
+// on a side add up to exactly sigma_3 times the current height, whatever the shape. Neighbouring
+// chain discs are tied by soft tension-only springs (no compression, no bending), so the chain
+// stays closed against escaping discs yet adds next to no stiffness. Chain discs do not touch each
+// other; they touch specimen discs through the normal contact law, frictionless. Chain ends sit
+// on the platen lines: they follow the platens vertically and are free horizontally.
+//
+// Chain discs are integrated here (translation only, local damping), not in the particle store:
+// they take no part in bonds, friction or neighbour search of the specimen.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <tuple>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+#include "mhbs/boundary/domain.hpp"
+#include "mhbs/boundary/rigid_walls.hpp"
+#include "mhbs/core/error.hpp"
+#include "mhbs/core/particle_store.hpp"
+#include "mhbs/core/time_step.hpp"
+
+namespace mhbs::boundary {
+
+struct membrane_settings {
+    double confining = 1.0e6;       // sigma_3 (Pa)
+    double disc_radius = 3.0e-3;    // chain disc radius: d_min / 2 of the specimen (m)
+    double spring_stiffness = 6.0e6;  // tension-only link stiffness (N/m): 1e-2 kn_p (1e-4 let discs escape)
+    double contact_stiffness = 6.0e8; // chain-specimen normal stiffness (N/m): kn_p
+    double damping = 0.7;           // local damping of chain discs
+    double density = 2600.0;        // chain disc density (kg/m^3), density scaling applied on top
+    double density_scaling = 1.0;
+    double platen_stiffness = 3.0e10;  // Table 3
+
+    void validate() const {
+        require_non_negative("membrane.confining", confining);
+        require_positive("membrane.disc_radius", disc_radius);
+        require_non_negative("membrane.spring_stiffness", spring_stiffness);
+        require_positive("membrane.contact_stiffness", contact_stiffness);
+        require_in_half_open("membrane.damping", damping, 0.0, 1.0);
+        require_positive("membrane.density", density);
+        require_positive("membrane.density_scaling", density_scaling);
+        require_positive("membrane.platen_stiffness", platen_stiffness);
+    }
+};
+
+class flexible_membrane {
+public:
+    static constexpr bool periodic_x = false, periodic_y = false;
+
+    struct chain {
+        std::vector<double> x, y, vx, vy, fx, fy;
+        double rest_length = 0;
+    };
+
+    flexible_membrane() = default;
+
+    /// A specimen occupying [x0, x1] x [y0, y1]: platens at y0 and y1, chains just outside x0 and x1.
+    flexible_membrane(const membrane_settings& s, double x0, double y0, double x1, double y1) : s_(s) {
+        s_.validate();
+        const double w = x1 - x0;
+        platens_ = rigid_walls({{x0 - 2 * w, y0, x1 + 2 * w, y0, 0, 0, s.platen_stiffness},
+                                {x1 + 2 * w, y1, x0 - 2 * w, y1, 0, 0, s.platen_stiffness}});
+        const double rc = s.disc_radius, h = y1 - y0;
+        const auto n = std::size_t(std::ceil(h / (2 * rc))) + 1;  // spacing <= chain disc diameter
+        for (int side = 0; side < 2; ++side) {
+            chain& c = chains_[side];
+            const double xc = side == 0 ? x0 - rc : x1 + rc;
+            c.rest_length = h / double(n - 1);
+            for (std::size_t k = 0; k < n; ++k) {
+                c.x.push_back(xc);
+                c.y.push_back(y0 + h * double(k) / double(n - 1));
+            }
+            c.vx.assign(n, 0);
+            c.vy.assign(n, 0);
+            c.fx.assign(n, 0);
+            c.fy.assign(n, 0);
+        }
+        mass_ = s.density * s.density_scaling * std::numbers::pi * rc * rc;
+    }
+
+    void validate() const {
+        s_.validate();
+        platens_.validate();
+    }
+
+    // --- the biaxial interface ---------------------------------------------------------------
+
+    [[nodiscard]] const membrane_settings& settings() const noexcept { return s_; }
+    void set_confining(double sigma_3) {
+        require_non_negative("membrane.confining", sigma_3);
+        s_.confining = sigma_3;
+    }
+    [[nodiscard]] double confining() const noexcept { return s_.confining; }
+    void set_top_velocity(double vy) noexcept { platens_.walls[1].vy = vy; }
+    [[nodiscard]] double top_velocity() const noexcept { return platens_.walls[1].vy; }
+    [[nodiscard]] double top() const noexcept { return platens_.walls[1].y0; }
+    [[nodiscard]] double bottom() const noexcept { return platens_.walls[0].y0; }
+    [[nodiscard]] double height() const noexcept { return top() - bottom(); }
+    /// Compressive force on the top / bottom platen (N per unit thickness): the specimen discs'
+    /// contacts plus the vertical reaction of the membrane ends that ride on the platen, as a load
+    /// cell would measure it. Without the ends' share, the corner discs leaning on the end chain
+    /// discs would make the two platens disagree by several per cent at rest.
+    [[nodiscard]] double top_load() const noexcept { return platens_.walls[1].load_y + end_load_[1]; }
+    [[nodiscard]] double bottom_load() const noexcept { return -(platens_.walls[0].load_y + end_load_[0]); }
+    [[nodiscard]] const std::array<chain, 2>& chains() const noexcept { return chains_; }
+    [[nodiscard]] const rigid_walls& platens() const noexcept { return platens_; }
+
+    /// Specimen area: the polygon through the chains' inner edges, closed along the platens.
+    [[nodiscard]] double specimen_area() const noexcept {
+        std::vector<std::array<double, 2>> poly;
+        for (int side = 0; side < 2; ++side) {
+            const chain& c = chains_[side];
+            const std::size_t n = c.x.size();
+            for (std::size_t q = 0; q < n; ++q) {
+                const std::size_t k = side == 0 ? q : n - 1 - q;  // left bottom-up, right top-down
+                const auto [nx, ny] = inward_normal(side, k);
+                poly.push_back({c.x[k] + s_.disc_radius * nx, c.y[k] + s_.disc_radius * ny});
+            }
+        }
+        double a = 0;
+        for (std::size_t k = 0; k < poly.size(); ++k) {
+            const auto& p = poly[k];
+            const auto& q = poly[(k + 1) % poly.size()];
+            a += p[0] * q[1] - q[0] * p[1];
+        }
+        return -0.5 * a;  // the polygon runs clockwise
+    }
+
+    /// Mean specimen width, area / height.
+    [[nodiscard]] double mean_width() const noexcept { return specimen_area() / height(); }
+
+    /// Horizontal force the specimen puts on one side's chain through contacts (N), last step.
+    [[nodiscard]] double lateral_load(int side) const noexcept { return lateral_load_[side]; }
+
+    /// Horizontal force of the confining pressure on one side (N): sigma_3 times the height exactly.
+    [[nodiscard]] double confining_force(int side) const noexcept {
+        double f = 0;
+        for (std::size_t k = 0; k < chains_[side].x.size(); ++k) f += confining_on(side, k)[0];
+        return std::abs(f);
+    }
+
+    /// The membrane's own share of the lateral stress: the springs' resultant along the inward
+    /// normals, relative to the confining forces (spec: below 1 % up to 15 % axial strain).
+    [[nodiscard]] double internal_stress_ratio() const noexcept {
+        double springs = 0, confining = 0;
+        for (int side = 0; side < 2; ++side)
+            for (std::size_t k = 0; k < chains_[side].x.size(); ++k) {
+                const auto [sx, sy] = spring_on(side, k);
+                const auto [nx, ny] = inward_normal(side, k);
+                springs += std::abs(sx * nx + sy * ny);
+                const auto f = confining_on(side, k);
+                confining += std::hypot(f[0], f[1]);
+            }
+        return confining > 0 ? springs / confining : 0.0;
+    }
+
+    // --- the Boundary concept ----------------------------------------------------------------
+
+    template <class S>
+    void minimum_image(S&, S&) const noexcept {}
+
+    template <class S>
+    domain search_domain(const particle_store<S>& p) const noexcept {
+        return bounding_domain(p);
+    }
+
+    template <class S>
+    void rebuild(const particle_store<S>& p, double margin) {
+        platens_.rebuild(p, margin);
+        near_.clear();
+        // Bin specimen discs, then query the cells around each chain disc.
+        const auto d = bounding_domain(p);
+        double r_max = 0;
+        for (std::size_t k = 0; k < p.size(); ++k) r_max = std::max(r_max, double(p.r[k]));
+        const double cell = r_max + s_.disc_radius + margin + 1e-12;
+        const auto nx = std::int64_t((d.x1 - d.x0) / cell) + 1, ny = std::int64_t((d.y1 - d.y0) / cell) + 1;
+        std::vector<std::vector<std::uint32_t>> bins(std::size_t(nx * ny));
+        for (std::size_t k = 0; k < p.size(); ++k) {
+            const auto cx = std::int64_t((double(p.x[k]) - d.x0) / cell), cy = std::int64_t((double(p.y[k]) - d.y0) / cell);
+            bins[std::size_t(cy * nx + cx)].push_back(std::uint32_t(k));
+        }
+        for (int side = 0; side < 2; ++side) {
+            const chain& c = chains_[side];
+            for (std::size_t k = 0; k < c.x.size(); ++k) {
+                const auto cx = std::int64_t(std::floor((c.x[k] - d.x0) / cell));
+                const auto cy = std::int64_t(std::floor((c.y[k] - d.y0) / cell));
+                for (std::int64_t qy = cy - 1; qy <= cy + 1; ++qy)
+                    for (std::int64_t qx = cx - 1; qx <= cx + 1; ++qx) {
+                        if (qx < 0 || qy < 0 || qx >= nx || qy >= ny) continue;
+                        for (std::uint32_t q : bins[std::size_t(qy * nx + qx)]) {
+                            const double reach = double(p.r[q]) + s_.disc_radius + margin;
+                            const double dx = double(p.x[q]) - c.x[k], dy = double(p.y[q]) - c.y[k];
+                            if (dx * dx + dy * dy < reach * reach)
+                                near_.push_back({std::uint8_t(side), std::uint32_t(k), q});
+                        }
+                    }
+            }
+        }
+        // Fixed order whatever the binning: by side, chain disc, specimen disc.
+        std::sort(near_.begin(), near_.end(), [](const near_entry& a, const near_entry& b) {
+            return std::tie(a.side, a.link, a.particle) < std::tie(b.side, b.link, b.particle);
+        });
+        chain_moved_ = 0;
+    }
+
+    template <class S>
+    void apply(particle_store<S>& p) {
+        platens_.apply(p);
+        lateral_load_ = {0.0, 0.0};
+        for (auto& c : chains_) {
+            std::fill(c.fx.begin(), c.fx.end(), 0.0);
+            std::fill(c.fy.begin(), c.fy.end(), 0.0);
+        }
+        for (const auto& e : near_) {
+            chain& c = chains_[e.side];
+            const double dx = double(p.x[e.particle]) - c.x[e.link], dy = double(p.y[e.particle]) - c.y[e.link];
+            const double dist = std::hypot(dx, dy);
+            const double overlap = double(p.r[e.particle]) + s_.disc_radius - dist;
+            if (overlap <= 0 || dist <= 0) continue;
+            const double f = s_.contact_stiffness * overlap / dist;
+            p.fx[e.particle] += S(f * dx);
+            p.fy[e.particle] += S(f * dy);
+            c.fx[e.link] -= f * dx;
+            c.fy[e.link] -= f * dy;
+            lateral_load_[e.side] += std::abs(f * dx);
+        }
+        for (int side = 0; side < 2; ++side) {
+            chain& c = chains_[side];
+            for (std::size_t k = 0; k < c.x.size(); ++k) {
+                const auto f = confining_on(side, k);
+                const auto [sx, sy] = spring_on(side, k);
+                c.fx[k] += f[0] + sx;
+                c.fy[k] += f[1] + sy;
+            }
+        }
+        end_load_ = {chains_[0].fy.front() + chains_[1].fy.front(), chains_[0].fy.back() + chains_[1].fy.back()};
+    }
+
+    template <class S>
+    void add_stiffness(const particle_store<S>& p, std::vector<double>& kx, std::vector<double>& ky,
+                       std::vector<double>& kr) const {
+        platens_.add_stiffness(p, kx, ky, kr);
+        for (const auto& e : near_) {
+            const chain& c = chains_[e.side];
+            const double dx = double(p.x[e.particle]) - c.x[e.link], dy = double(p.y[e.particle]) - c.y[e.link];
+            const double d2 = dx * dx + dy * dy;
+            if (d2 <= 0) continue;
+            kx[e.particle] += s_.contact_stiffness * dx * dx / d2;
+            ky[e.particle] += s_.contact_stiffness * dy * dy / d2;
+        }
+    }
+
+    /// Bound for the chain discs themselves: each may touch a few specimen discs.
+    [[nodiscard]] critical_step critical_time_step() const noexcept {
+        std::vector<int> touching[2];
+        critical_step best;
+        for (int side = 0; side < 2; ++side) touching[side].assign(chains_[side].x.size(), 0);
+        for (const auto& e : near_) ++touching[e.side][e.link];
+        for (int side = 0; side < 2; ++side)
+            for (std::size_t k = 0; k < chains_[side].x.size(); ++k) {
+                const double kt = std::max(1, touching[side][k]) * s_.contact_stiffness + 2 * s_.spring_stiffness;
+                const double dt = std::sqrt(mass_ / kt);
+                if (dt < best.dt) best = {dt, k, kt, false, true};
+            }
+        return best;
+    }
+
+    template <class S>
+    void advance(particle_store<S>& p, double dt) noexcept {
+        const double before_top = top(), before_bottom = bottom();
+        platens_.advance(p, dt);
+        const double a = s_.damping;
+        auto damp = [a](double f, double v) { return f - a * std::abs(f) * (v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0)); };
+        double moved = 0;
+        for (auto& c : chains_) {
+            const std::size_t n = c.x.size();
+            for (std::size_t k = 0; k < n; ++k) {
+                c.vx[k] += damp(c.fx[k], c.vx[k]) / mass_ * dt;
+                c.x[k] += c.vx[k] * dt;
+                if (k == 0 || k + 1 == n) continue;
+                c.vy[k] += damp(c.fy[k], c.vy[k]) / mass_ * dt;
+                c.y[k] += c.vy[k] * dt;
+                moved = std::max(moved, std::hypot(c.vx[k], c.vy[k]) * dt);
+            }
+            // Chain ends ride on the platens.
+            c.y[0] += bottom() - before_bottom;
+            c.y[n - 1] += top() - before_top;
+            c.vy[0] = c.vy[n - 1] = 0;
+            moved = std::max({moved, std::abs(c.vx[0]) * dt, std::abs(c.vx[n - 1]) * dt});
+        }
+        chain_moved_ += moved;
+    }
+
+    [[nodiscard]] double displacement_since_rebuild() const noexcept {
+        return std::max(platens_.displacement_since_rebuild(), chain_moved_);
+    }
+
+private:
+    struct near_entry {
+        std::uint8_t side;
+        std::uint32_t link, particle;
+    };
+
+    membrane_settings s_;
+    rigid_walls platens_;
+    std::array<chain, 2> chains_;
+    std::vector<near_entry> near_;
+    double mass_ = 1;
+    double chain_moved_ = 0;
+    std::array<double, 2> lateral_load_{};
+    std::array<double, 2> end_load_{};  // net vertical force on the bottom / top end discs
+
+    /// Unit inward normal at chain disc k: the segment k-1 -> k+1 turned towards the specimen.
+    [[nodiscard]] std::array<double, 2> inward_normal(int side, std::size_t k) const noexcept {
+        const chain& c = chains_[side];
+        const std::size_t lo = k == 0 ? 0 : k - 1, hi = std::min(k + 1, c.x.size() - 1);
+        const double dx = c.x[hi] - c.x[lo], dy = c.y[hi] - c.y[lo];
+        const double len = std::hypot(dx, dy);
+        if (len <= 0) return {side == 0 ? 1.0 : -1.0, 0.0};
+        return side == 0 ? std::array{dy / len, -dx / len} : std::array{-dy / len, dx / len};
+    }
+
+    /// sigma_3 |x_{k+1} - x_{k-1}| / 2 along the inward normal (one segment at the ends).
+    [[nodiscard]] std::array<double, 2> confining_on(int side, std::size_t k) const noexcept {
+        const chain& c = chains_[side];
+        const std::size_t lo = k == 0 ? 0 : k - 1, hi = std::min(k + 1, c.x.size() - 1);
+        const double dx = c.x[hi] - c.x[lo], dy = c.y[hi] - c.y[lo];
+        const double h = 0.5 * s_.confining;
+        return side == 0 ? std::array{h * dy, -h * dx} : std::array{-h * dy, h * dx};
+    }
+
+    /// Tension-only springs to both neighbours (rest length = initial spacing).
+    [[nodiscard]] std::array<double, 2> spring_on(int side, std::size_t k) const noexcept {
+        const chain& c = chains_[side];
+        double fx = 0, fy = 0;
+        for (std::size_t q : {k - 1, k + 1}) {
+            if (q >= c.x.size()) continue;  // k - 1 wraps for k = 0
+            const double dx = c.x[q] - c.x[k], dy = c.y[q] - c.y[k];
+            const double len = std::hypot(dx, dy);
+            const double stretch = len - c.rest_length;
+            if (stretch <= 0 || len <= 0) continue;
+            fx += s_.spring_stiffness * stretch * dx / len;
+            fy += s_.spring_stiffness * stretch * dy / len;
+        }
+        return {fx, fy};
+    }
+};
+
+}  // namespace mhbs::boundary

@@ -1,0 +1,213 @@
+// The result folder of a biaxial test, written as the test goes so a crash loses nothing computed:
+//   history.csv   one row per sample interval, flushed at once (deterministic: no wall-clock in it)
+//   timing.csv    wall-clock and steps per second per row (separate, since it differs run to run)
+//   particles_<S>.csv  disc state at the named states
+//   summary.json  written (atomically) at the end
+// Pictures are drawn by a callback so the layer that draws them stays separate from the physics.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <fmt/os.h>
+
+#include "mhbs/io/csv_log.hpp"
+#include "mhbs/io/json_object.hpp"
+#include "mhbs/protocol/biaxial_test.hpp"
+
+namespace mhbs::protocol {
+
+/// Disc state at one named state, enough to draw it or to analyse it later.
+struct specimen_snapshot {
+    char state = 'O';
+    double eps_a = 0;
+    std::vector<double> x, y, r, rotation;
+    std::vector<std::array<double, 2>> left_chain, right_chain;
+    double bottom = 0, top = 0;
+    std::vector<std::array<double, 3>> broken_bonds;  // midpoint x, y and failure mode 1-4
+    std::vector<std::array<double, 5>> forces;        // x_i, y_i, x_j, y_j, normal force (compression > 0)
+    std::int64_t bonds_intact = 0;
+};
+
+inline specimen_snapshot take_snapshot(char state, const biaxial_simulation& sim, double eps_a) {
+    specimen_snapshot s;
+    s.state = state;
+    s.eps_a = eps_a;
+    const auto& p = sim.particles();
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        s.x.push_back(p.x[k]);
+        s.y.push_back(p.y[k]);
+        s.r.push_back(p.r[k]);
+        s.rotation.push_back(p.rotation[k]);
+    }
+    const auto& b = sim.boundary();
+    for (int side = 0; side < 2; ++side)
+        for (std::size_t k = 0; k < b.chains()[side].x.size(); ++k)
+            (side == 0 ? s.left_chain : s.right_chain).push_back({b.chains()[side].x[k], b.chains()[side].y[k]});
+    s.bottom = b.bottom();
+    s.top = b.top();
+    for (const auto& e : sim.bonds().events)
+        s.broken_bonds.push_back({0.5 * (p.x[e.i] + p.x[e.j]), 0.5 * (p.y[e.i] + p.y[e.j]), double(int(e.mode))});
+    const auto& c = sim.contacts();
+    for (std::size_t k = 0; k < c.size(); ++k)
+        if (c.fn[k] != 0.0) s.forces.push_back({p.x[c.i[k]], p.y[c.i[k]], p.x[c.j[k]], p.y[c.j[k]], c.fn[k]});
+    s.bonds_intact = std::int64_t(sim.intact_bonds());
+    return s;
+}
+
+class biaxial_output {
+public:
+    using picture_writer = std::function<void(const specimen_snapshot&, const std::string& directory)>;
+    using chart_writer = std::function<void(const biaxial_result&, const std::string& directory)>;
+
+    biaxial_output(std::string directory, const biaxial_settings& settings) : dir_(std::move(directory)), settings_(settings) {
+        std::filesystem::create_directories(dir_);
+        history_ = std::make_unique<io::csv_log>(
+            dir_ + "/history.csv",
+            std::vector<std::string>{"step", "time", "eps_a", "sigma_1", "sigma_3", "q", "eps_v", "bonds_intact",
+                                     "broken_tension", "broken_compression", "broken_shear_tension",
+                                     "broken_shear_compression", "breakage_rate", "unbalanced_ratio",
+                                     "kinetic_energy", "dt"});
+        timing_ = std::make_unique<io::csv_log>(dir_ + "/timing.csv",
+                                                std::vector<std::string>{"step", "eps_a", "wall_seconds"});
+    }
+
+    void set_picture_writer(picture_writer w) { pictures_ = std::move(w); }
+    void set_chart_writer(chart_writer w) { charts_ = std::move(w); }
+    /// States whose pictures are drawn (particle files are written for all).
+    void set_picture_states(std::string states) { picture_states_ = std::move(states); }
+
+    [[nodiscard]] const std::string& directory() const noexcept { return dir_; }
+
+    /// The observer to hand to biaxial_test::run, chained to another for terminal output.
+    biaxial_observer observer(biaxial_observer terminal = {}) {
+        biaxial_observer o = terminal;
+        o.sample = [this, terminal](const biaxial_sample& m, const biaxial_result& res) {
+            history_->row({double(m.step), m.time, m.eps_a, m.sigma_1, m.sigma_3, m.q, m.eps_v, double(m.bonds_intact),
+                           double(m.broken[0]), double(m.broken[1]), double(m.broken[2]), double(m.broken[3]),
+                           m.breakage_rate, m.unbalanced_ratio, m.kinetic_energy, m.dt});
+            timing_->row({double(m.step), m.eps_a, m.wall_seconds});
+            if (terminal.sample) terminal.sample(m, res);
+        };
+        o.snapshot = [this](char state, const biaxial_simulation& sim, const biaxial_result& res) {
+            const double eps = res.history.empty() ? 0.0 : res.history.back().eps_a;
+            if (state == 'B') {
+                peak_ = take_snapshot('B', sim, eps);  // kept until the peak is known
+                return;
+            }
+            write_snapshot(take_snapshot(state, sim, eps));
+        };
+        return o;
+    }
+
+    /// Called once at the end: the peak snapshot, summary.json, charts.
+    void finish(const biaxial_result& res) {
+        if (peak_) write_snapshot(*peak_);
+        summary(res).save(dir_ + "/summary.json");
+        if (charts_) charts_(res, dir_);
+    }
+
+    [[nodiscard]] io::json_object summary(const biaxial_result& res) const {
+        const auto& s = settings_;
+        io::json_object inputs;
+        inputs.number("temperature", s.temperature)
+            .number("water_pressure", s.water_pressure)
+            .number("confining", s.confining)
+            .number("rho_star", s.rho_star)
+            .string("phase", to_string(s.phase))
+            .boolean("bonds", s.bonds)
+            .number("strain_rate", s.strain_rate)
+            .number("max_strain", s.max_strain)
+            .number("density_scaling", s.time_step.density_scaling)
+            .string("dt_mode", s.time_step.mode == time_step_mode::automatic ? "auto" : "fixed")
+            .number("dt_safety", s.time_step.safety)
+            .integer("seed", (long long)s.specimen.seed)
+            .number("width", s.specimen.width)
+            .number("height", s.specimen.height)
+            .number("target_void_ratio", s.specimen.void_ratio)
+            .number("l_cr", s.l_cr)
+            .number("kn_p", s.particle.kn)
+            .number("ks_p", s.particle.ks)
+            .number("mu_p", s.particle.mu)
+            .number("beta_p", s.rolling_beta)
+            .integer("threads", s.threads)
+            .string("packing_file", s.packing_file);
+        std::vector<double> state_eps, state_q;
+        std::string state_names;
+        for (const auto& m : res.states) {
+            state_names += m.name;
+            state_eps.push_back(m.eps_a);
+            state_q.push_back(m.q);
+        }
+        io::json_object j;
+        j.number("peak_q", res.peak_q)
+            .number("eps_a_at_peak", res.eps_a_at_peak)
+            .number("residual_q", res.residual_q)
+            .integer("bonds_initial", res.bonds_initial)
+            .integer("bonds_intact_end", res.history.empty() ? 0 : res.history.back().bonds_intact)
+            .number("S_MH", res.saturation)
+            .number("void_ratio", res.void_ratio)
+            .number("generation_void_ratio", res.generation_void_ratio)
+            .numbers("layer_void_ratios", res.layer_void_ratios)
+            .integer("particles", (long long)res.particles)
+            .number("dt", res.dt)
+            .number("dt_crit", res.dt_crit)
+            .integer("steps", res.steps)
+            .integer("consolidation_steps", res.consolidation_steps)
+            .number("consolidation_error", res.consolidation_error)
+            .number("consolidation_error_top", res.consolidation_error_top)
+            .number("consolidation_error_bottom", res.consolidation_error_bottom)
+            .number("consolidation_unbalanced_ratio", res.consolidation_unbalanced)
+            .number("wall_seconds", res.wall_seconds)
+            .number("inertial_number", res.inertial_number)
+            .number("inertial_number_source", res.inertial_number_source)
+            .number("bond_stiffness_min", res.bond_stiffness_min)
+            .number("bond_stiffness_max", res.bond_stiffness_max)
+            .number("hydrate_L", res.hydrate.L)
+            .number("hydrate_E", res.hydrate.E)
+            .number("hydrate_sigma_c", res.hydrate.sigma_c)
+            .number("hydrate_sigma_t", res.hydrate.sigma_t)
+            .string("states", state_names)
+            .numbers("states_eps_a", state_eps)
+            .numbers("states_q", state_q);
+        if (!res.history.empty()) {
+            const auto& last = res.history.back();
+            j.integer("broken_tension", last.broken[0])
+                .integer("broken_compression", last.broken[1])
+                .integer("broken_shear_tension", last.broken[2])
+                .integer("broken_shear_compression", last.broken[3])
+                .number("final_eps_v", last.eps_v);
+        }
+        j.object("inputs", inputs);
+        return j;
+    }
+
+private:
+    std::string dir_;
+    biaxial_settings settings_;
+    std::unique_ptr<io::csv_log> history_, timing_;
+    std::optional<specimen_snapshot> peak_;
+    picture_writer pictures_;
+    chart_writer charts_;
+    std::string picture_states_ = "OBE";
+
+    void write_snapshot(const specimen_snapshot& s) const {
+        {
+            const std::string path = fmt::format("{}/particles_{}.csv", dir_, s.state);
+            auto out = fmt::output_file(path + ".tmp");
+            out.print("x,y,r,rotation\n");
+            for (std::size_t k = 0; k < s.x.size(); ++k)
+                out.print("{:.17g},{:.17g},{:.17g},{:.17g}\n", s.x[k], s.y[k], s.r[k], s.rotation[k]);
+            out.close();
+            std::filesystem::rename(path + ".tmp", path);
+        }
+        if (pictures_ && picture_states_.find(s.state) != std::string::npos) pictures_(s, dir_);
+    }
+};
+
+}  // namespace mhbs::protocol

@@ -1,0 +1,89 @@
+// Pictures of a biaxial test: the stress-strain chart (q and eps_v against eps_a, states marked)
+// and specimen snapshots with mosaic-coloured discs (blocks assigned at state O, so a shear band
+// shows as offset blocks), membranes, platens and broken bonds. SVG first, PNG through
+// rsvg-convert when it is installed.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "mhbs/io/chart.hpp"
+#include "mhbs/io/png.hpp"
+#include "mhbs/io/specimen_picture.hpp"
+#include "mhbs/protocol/biaxial_output.hpp"
+
+namespace mhbs::protocol {
+
+/// Mosaic block ids from the discs' positions at the start of shear: blocks about 4 d50 wide.
+inline std::vector<std::uint32_t> mosaic_at_start(const specimen_snapshot& o) {
+    double x0 = 1e300, x1 = -1e300, rsum = 0;
+    for (std::size_t k = 0; k < o.x.size(); ++k) {
+        x0 = std::min(x0, o.x[k] - o.r[k]);
+        x1 = std::max(x1, o.x[k] + o.r[k]);
+        rsum += o.r[k];
+    }
+    const double block = 8.0 * rsum / double(std::max<std::size_t>(1, o.x.size()));
+    const int columns = std::max(2, int(std::lround((x1 - x0) / block)));
+    const int rows = std::max(2, int(std::lround((o.top - o.bottom) / block)));
+    return io::mosaic_colours(o.x, o.y, x0, o.bottom, x1, o.top, columns, rows);
+}
+
+inline void write_specimen_picture(const specimen_snapshot& s, const std::vector<std::uint32_t>& mosaic,
+                                   const std::string& directory, bool with_forces = false) {
+    io::specimen_view v;
+    v.x = s.x;
+    v.y = s.y;
+    v.r = s.r;
+    if (mosaic.size() == s.x.size()) v.colour_index = mosaic;
+    double xl = 1e300, xr = -1e300;
+    for (const auto& p : s.left_chain) xl = std::min(xl, p[0]);
+    for (const auto& p : s.right_chain) xr = std::max(xr, p[0]);
+    const double pad = 0.05 * (xr - xl);
+    v.segments = {{xl - pad, s.bottom, xr + pad, s.bottom}, {xl - pad, s.top, xr + pad, s.top}};
+    v.polylines = {s.left_chain, s.right_chain};
+    v.marks = s.broken_bonds;
+    if (with_forces) v.force_lines = s.forces;
+    v.title = fmt::format("state {}: axial strain {:.2f} %, {} bonds intact, {} broken", s.state, 100 * s.eps_a,
+                          s.bonds_intact, s.broken_bonds.size());
+    const std::string svg = fmt::format("{}/specimen_{}{}.svg", directory, s.state, with_forces ? "_forces" : "");
+    io::write_specimen_svg(v, svg);
+    io::svg_to_png(svg, svg.substr(0, svg.size() - 4) + ".png");
+}
+
+inline void write_stress_strain_chart(const biaxial_result& res, const std::string& directory) {
+    io::chart c;
+    c.title = "Biaxial test: deviatoric stress and volumetric strain";
+    c.x_label = "axial strain eps_a (%)";
+    c.y_label = "deviatoric stress q (kPa)";
+    c.y2_label = "volumetric strain eps_v (%, compression +)";
+    io::series q{"q", {}, {}, "#1f77b4"};
+    io::series ev{"eps_v", {}, {}, "#d62728", true, true};
+    for (const auto& m : res.history) {
+        q.x.push_back(100 * m.eps_a);
+        q.y.push_back(m.q / 1e3);
+        ev.x.push_back(100 * m.eps_a);
+        ev.y.push_back(100 * m.eps_v);
+    }
+    c.lines = {q, ev};
+    for (const auto& st : res.states) c.points.push_back({std::string(1, st.name), 100 * st.eps_a, st.q / 1e3});
+    const std::string svg = directory + "/stress_strain.svg";
+    io::write_chart_svg(c, svg);
+    io::svg_to_png(svg, directory + "/stress_strain.png");
+}
+
+/// Draws O, B and E (and the rest of the named states' particle files are written anyway).
+inline void attach_pictures(biaxial_output& out, bool force_chains = true) {
+    auto mosaic = std::make_shared<std::vector<std::uint32_t>>();
+    out.set_picture_states("OABCDE");
+    out.set_picture_writer([mosaic, force_chains](const specimen_snapshot& s, const std::string& dir) {
+        if (s.state == 'O') *mosaic = mosaic_at_start(s);
+        if (s.state == 'O' || s.state == 'B' || s.state == 'E') write_specimen_picture(s, *mosaic, dir);
+        if (force_chains && (s.state == 'B' || s.state == 'E')) write_specimen_picture(s, *mosaic, dir, true);
+    });
+    out.set_chart_writer([](const biaxial_result& res, const std::string& dir) { write_stress_strain_chart(res, dir); });
+}
+
+}  // namespace mhbs::protocol

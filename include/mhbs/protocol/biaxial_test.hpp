@@ -1,0 +1,385 @@
+// The biaxial test protocol (spec section 8) on the one MH-biaxial simulation type.
+//
+//   (1) generate the unbonded specimen between rigid walls (or read a packing file);
+//   (2) replace the side walls by flexible membranes;
+//   (3) consolidate: membranes apply sigma_3, the top platen is servo-controlled to sigma_3 until
+//       both platens are within tolerance and the unbalanced force ratio is below its bound;
+//   (4) form MH bonds with the properties at (T, sigma_w) (none with bonds off, or where L <= 0);
+//   (5) shear: the top platen moves down at eps_dot H0; the membranes keep holding sigma_3.
+//
+// The runner reports through an observer so that files, pictures and terminal progress stay out of
+// the physics; `biaxial_output` (biaxial_output.hpp) is the observer that writes a result folder.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "mhbs/core/packing.hpp"
+#include "mhbs/hydrate/properties.hpp"
+#include "mhbs/hydrate/saturation.hpp"
+#include "mhbs/io/packing_file.hpp"
+#include "mhbs/protocol/biaxial_settings.hpp"
+#include "mhbs/scene/mh_biaxial.hpp"
+#include "mhbs/specimen/layered_compaction.hpp"
+
+namespace mhbs::protocol {
+
+/// One history row (spec section 8 outputs). Stresses in Pa, compression positive.
+struct biaxial_sample {
+    std::int64_t step = 0;
+    double time = 0, eps_a = 0, sigma_1 = 0, sigma_3 = 0, q = 0, eps_v = 0;
+    std::int64_t bonds_intact = 0;
+    std::array<std::int64_t, 4> broken{};  // tension, compression, shear-tension, shear-compression
+    double breakage_rate = 0;              // dN_broken / d eps_a over the last interval
+    double unbalanced_ratio = 0, kinetic_energy = 0, dt = 0, wall_seconds = 0;
+};
+
+/// Named states of the shear stage: O start, A initial yield, B peak, C/D/E at 2/6/10 % strain.
+struct state_marker {
+    char name;
+    double eps_a;
+    double q;
+};
+
+struct biaxial_result {
+    std::vector<biaxial_sample> history;
+    std::vector<state_marker> states;
+    double peak_q = 0, eps_a_at_peak = 0, residual_q = 0;
+    std::int64_t bonds_initial = 0;
+    double saturation = 0;  // S_MH, Eq. 7 (0 when unbonded)
+    double void_ratio = 0;  // of the consolidated specimen, from the membrane polygon
+    std::vector<double> layer_void_ratios;
+    double generation_void_ratio = 0;
+    std::size_t particles = 0;
+    double dt = 0, dt_crit = 0;
+    std::int64_t steps = 0, consolidation_steps = 0, generation_steps = 0;
+    double wall_seconds = 0;
+    double inertial_number = 0;         // eps_dot d50 sqrt(rho_s / p)
+    double inertial_number_source = 0;  // eps_dot sqrt(m / p), the source's Eq. 13
+    double consolidation_error = 0;     // |mean platen stress - sigma_3| / sigma_3 at the end
+    double consolidation_error_top = 0, consolidation_error_bottom = 0;
+    double consolidation_unbalanced = 0;
+    mh_properties hydrate{};
+    double bond_stiffness_min = 0, bond_stiffness_max = 0;
+};
+
+using biaxial_simulation = mh_biaxial<double>;
+
+/// What the runner tells an observer. Every member is optional.
+struct biaxial_observer {
+    std::function<void(const std::string& stage, const std::string& message)> log;
+    std::function<void(const biaxial_sample&, const biaxial_result&)> sample;
+    std::function<void(char state, const biaxial_simulation&, const biaxial_result&)> snapshot;
+    std::function<void(const std::string& stage, double fraction, const biaxial_sample&, double steps_per_second,
+                       double seconds_left)>
+        progress;
+};
+
+namespace detail {
+
+inline double clock_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+inline mh_properties hydrate_for(const biaxial_settings& s) {
+    return s.phase == phase_choice::paper ? hydrate_properties<paper_phase>(s.temperature, s.water_pressure, s.rho_star)
+                                          : hydrate_properties<signed_phase>(s.temperature, s.water_pressure, s.rho_star);
+}
+
+}  // namespace detail
+
+class biaxial_test {
+public:
+    explicit biaxial_test(biaxial_settings s) : s_(std::move(s)) {
+        s_.validate();
+        hydrate_ = detail::hydrate_for(s_);  // validates T, sigma_w, rho* and may warn (paper policy)
+        if (s_.bonds) contact::hydrate_bond::parameters::from(hydrate_, s_.l_cr, s_.beta_b, s_.l_min, s_.mu_b);
+    }
+
+    [[nodiscard]] const biaxial_settings& settings() const noexcept { return s_; }
+
+    biaxial_result run(const biaxial_observer& obs = {}) {
+        const double t_start = detail::clock_seconds();
+        biaxial_result res;
+        res.hydrate = hydrate_;
+        auto log = [&](const std::string& stage, const std::string& msg) {
+            if (obs.log) obs.log(stage, msg);
+        };
+
+        // (1) specimen
+        packing discs;
+        if (!s_.packing_file.empty()) {
+            discs = io::read_packing(s_.packing_file);
+            log("specimen", fmt::format("read {} discs from {}", discs.size(), s_.packing_file));
+        } else {
+            const auto g = specimen::generate_specimen(s_.specimen, [&](int layer, int layers, std::int64_t steps) {
+                log("specimen", fmt::format("layer {}/{} compacted ({} steps)", layer, layers, steps));
+            });
+            discs = g.discs;
+            res.layer_void_ratios = g.layer_void_ratios;
+            res.generation_void_ratio = g.void_ratio;
+            res.generation_steps = g.steps;
+            std::string layers;
+            for (double e : g.layer_void_ratios) layers += fmt::format(" {:.4f}", e);
+            log("specimen", fmt::format("{} discs, void ratio {:.4f}, layer void ratios{}, largest overlap {:.2f} % "
+                                        "of the mean radius",
+                                        discs.size(), g.void_ratio, layers, 100 * g.max_overlap));
+        }
+        res.particles = discs.size();
+        double r_min = 1e9, solid = 0;
+        std::vector<double> diameters;
+        for (std::size_t k = 0; k < discs.size(); ++k) {
+            r_min = std::min(r_min, discs.r[k]);
+            solid += std::numbers::pi * discs.r[k] * discs.r[k];
+            diameters.push_back(2 * discs.r[k]);
+        }
+        std::nth_element(diameters.begin(), diameters.begin() + std::ptrdiff_t(diameters.size() / 2), diameters.end());
+        const double d50 = diameters[diameters.size() / 2];
+        d50_ = d50;
+
+        // (2) membranes replace the side walls
+        boundary::membrane_settings ms;
+        ms.confining = s_.confining;
+        ms.disc_radius = r_min;
+        ms.spring_stiffness = s_.membrane_spring;
+        ms.contact_stiffness = s_.particle.kn;
+        ms.density = s_.specimen.density;
+        ms.density_scaling = s_.time_step.density_scaling;
+        biaxial_simulation::settings ss;
+        ss.contact.particle = s_.particle;
+        ss.contact.rolling.beta = s_.rolling_beta;
+        ss.contact.bond = s_.bonds ? contact::hydrate_bond::parameters::from(hydrate_, s_.l_cr, s_.beta_b, s_.l_min, s_.mu_b)
+                                   : contact::hydrate_bond::parameters{};
+        ss.density = s_.specimen.density;
+        ss.time_step = s_.time_step;
+        ss.threads = s_.threads;
+        biaxial_simulation sim(ss, boundary::flexible_membrane(ms, discs.box_x0, discs.box_y0, discs.box_x1, discs.box_y1),
+                               discs);
+        log("membrane", fmt::format("{} chain discs a side, dt = {:.4g} s ({})", sim.boundary().chains()[0].x.size(),
+                                    sim.dt(), sim.critical().describe()));
+
+        // (3) consolidation
+        consolidate(sim, res, obs, log);
+        const double h0 = sim.boundary().height();
+        const double a0 = sim.boundary().specimen_area();
+        res.void_ratio = a0 / solid - 1.0;
+
+        // (4) bonds
+        if (s_.bonds) {
+            res.bonds_initial = std::int64_t(sim.form_bonds());
+            bond_statistics(sim, res, a0 - solid);
+            log("bonds", fmt::format("{} bonds formed (L = {:.5g}, E = {:.4g} MPa, sigma_c = {:.4g} MPa, sigma_t = {:.4g} "
+                                     "MPa), kn_b from {:.3g} to {:.3g} N/m, S_MH = {:.3f}; dt = {:.4g} s",
+                                     res.bonds_initial, hydrate_.L, hydrate_.E / 1e6, hydrate_.sigma_c / 1e6,
+                                     hydrate_.sigma_t / 1e6, res.bond_stiffness_min, res.bond_stiffness_max,
+                                     res.saturation, sim.dt()));
+        }
+
+        // (5) shear
+        const double rho = s_.specimen.density * s_.time_step.density_scaling;
+        res.inertial_number = s_.strain_rate * d50 * std::sqrt(rho / s_.confining);
+        const double m50 = rho * std::numbers::pi * d50 * d50 / 4;
+        res.inertial_number_source = s_.strain_rate * std::sqrt(m50 / s_.confining);
+        log("shear", fmt::format("strain rate {:.4g} 1/s, inertial number {:.3g} ({}), to {:.1f} % axial strain",
+                                 s_.strain_rate, res.inertial_number,
+                                 res.inertial_number < 1e-3 ? "quasi-static" : "NOT quasi-static (I >= 1e-3)",
+                                 100 * s_.max_strain));
+        shear(sim, res, obs, h0, a0, t_start);
+        res.steps = sim.step_count();
+        res.dt = sim.dt();
+        res.dt_crit = sim.critical().dt;
+        res.wall_seconds = detail::clock_seconds() - t_start;
+        return res;
+    }
+
+private:
+    biaxial_settings s_;
+    mh_properties hydrate_{};
+    double d50_ = 7.5e-3;
+
+    static double platen_stress(const biaxial_simulation& sim, bool top) {
+        const auto& b = sim.boundary();
+        return (top ? b.top_load() : b.bottom_load()) / b.mean_width();
+    }
+
+    template <class Log>
+    void consolidate(biaxial_simulation& sim, biaxial_result& res, const biaxial_observer& obs, Log& log) {
+        const double target = s_.confining;
+        const double rate = s_.consolidation_rate > 0 ? s_.consolidation_rate : 2.0 * s_.strain_rate;
+        const double t0 = detail::clock_seconds();
+        double err_top = 1, err_bottom = 1, err_mean = 1, unbalanced = 1;
+        std::int64_t k = 0;
+        for (; k < s_.consolidation_max_steps; ++k) {
+            // Servo (PFC style): platen speed proportional to the stress error, capped by a strain rate.
+            const double v_max = rate * sim.boundary().height();
+            // The platens differ by the membranes' vertical share (the confining force on a chain whose
+            // ends are offset sideways); the servo holds their mean at sigma_3.
+            const double error = target - 0.5 * (platen_stress(sim, true) + platen_stress(sim, false));
+            // PFC's servo gain G = alpha W / (k_w N_c dt) with about one platen contact per d50 of
+            // width: within one step only the platen's own contacts (k_w = 3e10 N/m) respond, so a
+            // gain built on the softer disc stiffness overshoots by k_w / kn_p and oscillates.
+            const double gain = 0.5 * d50_ / (sim.boundary().settings().platen_stiffness * sim.dt());
+            sim.boundary().set_top_velocity(-std::clamp(gain * error, -v_max, v_max));
+            sim.step();
+            if (k % 100 == 99) {
+                err_top = std::abs(platen_stress(sim, true) - target) / target;
+                err_bottom = std::abs(platen_stress(sim, false) - target) / target;
+                unbalanced = sim.unbalanced_force_ratio();
+                if (obs.progress && k % 2000 == 1999) {
+                    biaxial_sample now;
+                    now.step = sim.step_count();
+                    now.sigma_1 = platen_stress(sim, true);
+                    now.sigma_3 = target;
+                    now.unbalanced_ratio = unbalanced;
+                    const double elapsed = detail::clock_seconds() - t0;
+                    obs.progress("consolidation", std::min(1.0, s_.consolidation_tolerance / std::max(err_mean, 1e-12)), now,
+                                 double(k + 1) / std::max(elapsed, 1e-9), -1.0);
+                }
+                err_mean = std::abs(0.5 * (platen_stress(sim, true) + platen_stress(sim, false)) - target) / target;
+                if (err_mean < s_.consolidation_tolerance && unbalanced < s_.unbalanced_tolerance)
+                    break;
+            }
+        }
+        sim.boundary().set_top_velocity(0.0);
+        res.consolidation_steps = k;
+        res.consolidation_error = err_mean;
+        res.consolidation_error_top = err_top;
+        res.consolidation_error_bottom = err_bottom;
+        res.consolidation_unbalanced = unbalanced;
+        log("consolidation",
+            fmt::format("{} after {} steps: top platen {:.4g} kPa, bottom {:.4g} kPa (target {:.4g} kPa), membranes "
+                        "{:.4g} / {:.4g} kPa, unbalanced force ratio {:.2g}",
+                        k < s_.consolidation_max_steps ? "converged" : "NOT converged (step limit)", k,
+                        platen_stress(sim, true) / 1e3, platen_stress(sim, false) / 1e3, target / 1e3,
+                        sim.boundary().lateral_load(0) / sim.boundary().height() / 1e3,
+                        sim.boundary().lateral_load(1) / sim.boundary().height() / 1e3, unbalanced));
+    }
+
+    void bond_statistics(const biaxial_simulation& sim, biaxial_result& res, double void_area) const {
+        using bond = contact::hydrate_bond;
+        const auto& c = sim.contacts();
+        const std::size_t off = contact::mh_bonded_law::bond_offset;
+        std::vector<double> radii;
+        res.bond_stiffness_min = 1e300;
+        res.bond_stiffness_max = 0;
+        for (std::size_t k = 0; k < c.size(); ++k) {
+            if (c.history[off + bond::state][k] != 1.0) continue;
+            radii.push_back(c.history[off + bond::width][k] / s_.beta_b);
+            res.bond_stiffness_min = std::min(res.bond_stiffness_min, c.history[off + bond::kn][k]);
+            res.bond_stiffness_max = std::max(res.bond_stiffness_max, c.history[off + bond::kn][k]);
+        }
+        if (radii.empty()) res.bond_stiffness_min = 0;
+        res.saturation = radii.empty() ? 0.0 : hydrate_saturation(radii, s_.beta_b, void_area);
+    }
+
+    static biaxial_sample measure(const biaxial_simulation& sim, double h0, double a0) {
+        const auto& b = sim.boundary();
+        biaxial_sample m;
+        m.step = sim.step_count();
+        m.time = sim.time();
+        m.eps_a = (h0 - b.height()) / h0;
+        m.sigma_1 = platen_stress(sim, true);
+        m.sigma_3 = 0.5 * (b.lateral_load(0) + b.lateral_load(1)) / b.height();
+        m.q = m.sigma_1 - m.sigma_3;
+        m.eps_v = -(b.specimen_area() - a0) / a0;
+        const auto& log = sim.bonds();
+        m.bonds_intact = std::int64_t(sim.intact_bonds());
+        for (int k = 0; k < 4; ++k) m.broken[std::size_t(k)] = log.broken[std::size_t(k + 1)];
+        m.unbalanced_ratio = sim.unbalanced_force_ratio();
+        m.kinetic_energy = sim.kinetic_energy();
+        m.dt = sim.dt();
+        return m;
+    }
+
+    void shear(biaxial_simulation& sim, biaxial_result& res, const biaxial_observer& obs, double h0, double a0,
+               double t_start) {
+        const double t0 = detail::clock_seconds();
+        const std::int64_t step0 = sim.step_count();
+        // The platen speeds up linearly over the first ramp_strain of the test: a sudden start sends a
+        // stress wave through the stiff bonded specimen that breaks bonds no quasi-static test would.
+        const double v_target = -s_.strain_rate * h0;
+        const double ramp_time = 2.0 * s_.ramp_strain / s_.strain_rate;
+        const double t_shear = sim.time();
+        biaxial_sample start = measure(sim, h0, a0);
+        start.wall_seconds = t0 - t_start;
+        res.history.push_back(start);
+        res.states.push_back({'O', 0.0, start.q});
+        if (obs.sample) obs.sample(start, res);
+        if (obs.snapshot) obs.snapshot('O', sim, res);
+
+        const std::array<std::pair<char, double>, 3> fixed{{{'C', 0.02}, {'D', 0.06}, {'E', 0.10}}};
+        std::size_t next_fixed = 0;
+        double next_sample = s_.sample_strain;
+        double initial_modulus = 0;
+        bool yielded = false;
+        double last_report = t0;
+        while (true) {
+            const double eps = (h0 - sim.boundary().height()) / h0;
+            if (eps >= s_.max_strain) break;
+            sim.set_bond_tag(eps);
+            sim.boundary().set_top_velocity(v_target * std::min(1.0, (sim.time() - t_shear) / ramp_time));
+            sim.step();
+            const double eps_now = (h0 - sim.boundary().height()) / h0;
+            while (next_fixed < fixed.size() && eps_now >= fixed[next_fixed].second &&
+                   fixed[next_fixed].second <= s_.max_strain + 1e-12) {
+                const biaxial_sample m = measure(sim, h0, a0);
+                res.states.push_back({fixed[next_fixed].first, m.eps_a, m.q});
+                if (obs.snapshot) obs.snapshot(fixed[next_fixed].first, sim, res);
+                ++next_fixed;
+            }
+            if (eps_now + 1e-12 < next_sample) continue;
+            next_sample += s_.sample_strain;
+            biaxial_sample m = measure(sim, h0, a0);
+            const auto& prev = res.history.back();
+            const double broken_now = double(m.broken[0] + m.broken[1] + m.broken[2] + m.broken[3]);
+            const double broken_before = double(prev.broken[0] + prev.broken[1] + prev.broken[2] + prev.broken[3]);
+            m.breakage_rate = m.eps_a > prev.eps_a ? (broken_now - broken_before) / (m.eps_a - prev.eps_a) : 0.0;
+            m.wall_seconds = detail::clock_seconds() - t_start;
+            res.history.push_back(m);
+            if (obs.sample) obs.sample(m, res);
+            // A: the secant modulus falls below 70 % of its early value (the curve leaves the line).
+            const double secant = m.eps_a > 0 ? m.q / m.eps_a : 0.0;
+            if (m.eps_a <= 0.002) initial_modulus = std::max(initial_modulus, secant);
+            if (!yielded && m.eps_a > 0.002 && initial_modulus > 0 && secant < 0.7 * initial_modulus) {
+                yielded = true;
+                res.states.push_back({'A', m.eps_a, m.q});
+                if (obs.snapshot) obs.snapshot('A', sim, res);
+            }
+            if (m.q > res.peak_q) {
+                res.peak_q = m.q;
+                res.eps_a_at_peak = m.eps_a;
+                if (obs.snapshot) obs.snapshot('B', sim, res);  // the observer keeps the latest peak
+            }
+            const double now = detail::clock_seconds();
+            if (obs.progress && now - last_report > 1.0) {
+                last_report = now;
+                const double fraction = m.eps_a / s_.max_strain;
+                const double rate = double(sim.step_count() - step0) / std::max(now - t0, 1e-9);
+                const double left = fraction > 0 ? (now - t0) * (1 - fraction) / fraction : -1.0;
+                obs.progress("shear", fraction, m, rate, left);
+            }
+        }
+        res.states.push_back({'B', res.eps_a_at_peak, res.peak_q});
+        std::stable_sort(res.states.begin(), res.states.end(),
+                         [](const state_marker& a, const state_marker& b) { return a.eps_a < b.eps_a; });
+        const double end = res.history.back().eps_a;
+        double sum = 0;
+        int count = 0;
+        for (const auto& m : res.history)
+            if (m.eps_a >= end - 0.02) {
+                sum += m.q;
+                ++count;
+            }
+        res.residual_q = count ? sum / count : 0.0;
+    }
+};
+
+}  // namespace mhbs::protocol

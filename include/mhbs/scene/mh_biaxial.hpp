@@ -1,0 +1,20 @@
+// The MH-bond biaxial test as ONE instantiated type (spec sections 2-8):
+// linear + Coulomb + rolling resistance + hydrate bond, damped leapfrog, Verlet list,
+// rigid platens with flexible side membranes.
+#pragma once
+
+#include "mhbs/boundary/flexible_membrane.hpp"
+#include "mhbs/contact/hydrate_bond.hpp"
+#include "mhbs/scene/config.hpp"
+#include "mhbs/simulation.hpp"
+
+namespace mhbs {
+
+template <class S = double>
+using mh_biaxial_config = scene_config<S, contact::mh_bonded_law, integrate::damped_leapfrog, neighbour::verlet_list,
+                                       boundary::flexible_membrane>;
+
+template <class S = double>
+using mh_biaxial = simulation<mh_biaxial_config<S>>;
+
+}  // namespace mhbs
