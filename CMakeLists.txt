@@ -48,7 +48,9 @@ endif()
 
 # Flags for mhbs's own executables only; consumers never inherit them.
 add_library(mhbs_own_flags INTERFACE)
-target_compile_options(mhbs_own_flags INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(mhbs_own_flags INTERFACE -Wall -Wextra -Wpedantic
+  # GCC 12 reports a false -Wrestrict inside std::string (GCC bug 105329).
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 if(MHBS_NATIVE)
   target_compile_options(mhbs_own_flags INTERFACE -march=native)
 endif()

@@ -58,7 +58,9 @@ struct particle_store {
         double e = 0.0;
         for (std::size_t k = 0; k < count_; ++k) {
             const double v2 = double(vx[k]) * vx[k] + double(vy[k]) * vy[k];
-            e += 0.5 * (v2 / inv_m[k] + double(w[k]) * w[k] / inv_inertia[k]);
+            // A pinned disc (1/m = 0) does not move and carries no kinetic energy.
+            if (inv_m[k] > S(0)) e += 0.5 * v2 / inv_m[k];
+            if (inv_inertia[k] > S(0)) e += 0.5 * double(w[k]) * w[k] / inv_inertia[k];
         }
         return e;
     }

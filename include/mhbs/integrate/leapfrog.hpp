@@ -47,7 +47,7 @@ struct leapfrog {
         S fastest = 0;
 MHBS_OMP(omp simd reduction(max : fastest))
         for (std::size_t k = begin; k < end; ++k) {
-            const S m = S(1) / im[k];
+            const S m = im[k] > S(0) ? S(1) / im[k] : S(0);  // 1/m = 0 pins a disc
             const S ax = Damping::apply(prm.damping, fx[k] + m * gx, vx[k]) * im[k];
             const S ay = Damping::apply(prm.damping, fy[k] + m * gy, vy[k]) * im[k];
             const S aw = Damping::apply(prm.damping, tq[k], w[k]) * ii[k];

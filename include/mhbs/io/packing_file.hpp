@@ -54,7 +54,7 @@ inline packing read_packing(const std::string& path) {
                 throw invalid_parameter("packing file", fmt::format("{}:{}: expected 'x y r', got '{}'", path, line_no, line));
             p.add(x, y, r);
         }
-        if (!fields && !have_box && !have_count)
+        if (!fields)
             throw invalid_parameter("packing file", fmt::format("{}:{}: bad header line '{}'", path, line_no, line));
     }
     if (!have_box || !have_count)
