@@ -168,6 +168,11 @@ public:
         requires(contact_law::has_bond)
     {
         using bond = typename contact_law::bond_part;
+        // Bonds form once per run (spec section 3); a second call would re-bond pairs whose bond
+        // already failed and was deleted.
+        if (bonds_formed_)
+            throw simulation_error(steps_, "form_bonds() was already called; bonds never form later in a run");
+        bonds_formed_ = true;
         rebuild(settings_.contact.bond.l_cr);
         auto h = contacts_.history_columns();
         std::size_t formed = 0;
@@ -176,6 +181,7 @@ public:
                                  h.data() + contact_law::bond_offset, k);
         bonds_.formed += formed;
         update_time_step();
+        check_fixed_step();
         return formed;
     }
 
@@ -228,6 +234,7 @@ private:
     double dt_ = 0, time_ = 0, r_min_ = 1;
     std::int64_t steps_ = 0, rebuilds_ = 0;
     bool force_rebuild_ = false;
+    bool bonds_formed_ = false;
     struct no_log {};
     [[no_unique_address]] std::conditional_t<contact_law::has_bond, contact::bond_log, no_log> bonds_;
 
@@ -364,6 +371,12 @@ MHBS_OMP(omp parallel for schedule(static, 1) reduction(max : fastest2) if (n >=
                                                        travel, r_min_, dt_, critical_.describe()));
     }
 
+    void check_fixed_step() const {
+        if (settings_.time_step.mode == time_step_mode::fixed && dt_ > critical_.dt)
+            throw simulation_error(steps_, fmt::format("fixed time_step.dt = {:.4g} s is above the stability bound: {}",
+                                                       dt_, critical_.describe()));
+    }
+
     void update_time_step() {
         const auto& p = particles_;
         const std::size_t n = p.size();
@@ -399,10 +412,7 @@ MHBS_OMP(omp parallel for schedule(static, 1) reduction(max : fastest2) if (n >=
         switch (settings_.time_step.mode) {
             case time_step_mode::automatic: dt_ = settings_.time_step.safety * critical_.dt; break;
             case time_step_mode::fixed:
-                if (steps_ > 0 && dt_ > critical_.dt)
-                    throw simulation_error(steps_, fmt::format("fixed time_step.dt = {:.4g} s is above the stability "
-                                                               "bound: {}",
-                                                               dt_, critical_.describe()));
+                if (steps_ > 0) check_fixed_step();
                 break;
             case time_step_mode::fixed_unguarded: break;
         }

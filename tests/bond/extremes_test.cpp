@@ -233,13 +233,10 @@ TEST_CASE("the stiffest bond (l_b = l_min) shortens the automatic time step", "[
             sim.run(5);
             CHECK_THAT(refusal([&] { sim.form_bonds(); }), Catch::Matchers::Contains("above the stability bound"));
         }
-        SECTION("bonded before the first step: the bound is known at once, the next rebuild refuses") {
-            REQUIRE(sim.form_bonds() == 1);
+        SECTION("bonded before the first step: form_bonds refuses at once") {
+            CHECK_THAT(refusal([&] { sim.form_bonds(); }), Catch::Matchers::Contains("above the stability bound"));
             CHECK(sim.critical().dt == Approx(after).epsilon(1e-9));
             CHECK(sim.critical().dt < sim.dt());
-            // The guard skips step 0 (the constructor has its own check), so the refusal comes at the
-            // rebuild of the second step (every step rebuilds with a zero skin).
-            CHECK_THAT(refusal([&] { sim.run(2); }), Catch::Matchers::Contains("above the stability bound"));
         }
     }
 }

@@ -145,14 +145,14 @@ TEST_CASE("form_bonds bonds every pair below l_cr in a small cluster", "[bond][f
     CHECK(sim.contacts().pair(1) == mhbs::particle_pair{1, 2});
 }
 
-TEST_CASE("bonds form once: a second form_bonds() changes nothing", "[bond][formation]") {
+TEST_CASE("bonds form once: a second form_bonds() is refused and changes nothing", "[bond][formation]") {
     const auto p = round_bond();
     const auto N = numbers(p, 0.0);
     SECTION("an intact, loaded bond keeps its u_n0 (no reset of its deformation)") {
         pair_rig rig(p, 0.0);
         rig.step_normal(rig.d0() + 1e-7);  // un_b = -1e-7: Fn_b = -1500 N
         REQUIRE(rig.fn() == Approx(-1500.0).epsilon(1e-7));
-        CHECK(rig.sim().form_bonds() == 0);
+        CHECK_THROWS_AS(rig.sim().form_bonds(), mhbs::simulation_error);  // once per run
         CHECK(rig.sim().bonds().formed == 1);
         CHECK(rig.column(hb::un0) == 0.0);
         rig.step_normal(rig.d0() + 1e-7);
@@ -162,7 +162,7 @@ TEST_CASE("bonds form once: a second form_bonds() changes nothing", "[bond][form
         pair_rig rig(p, 0.0);
         rig.step_normal(rig.d0() - 1.3e-6);  // Fn_b = 19500 N > R_cb
         REQUIRE(rig.state() == bond_state::debris);
-        CHECK(rig.sim().form_bonds() == 0);
+        CHECK_THROWS_AS(rig.sim().form_bonds(), mhbs::simulation_error);  // once per run
         CHECK(rig.state() == bond_state::debris);
         CHECK(rig.sim().bonds().formed == 1);
         rig.check_log_invariant();
@@ -174,7 +174,7 @@ TEST_CASE("bonds form once: a second form_bonds() changes nothing", "[bond][form
         rig.step_normal(rig.d0() + 1.5e-6);  // Fn_b = -22500 N < -R_tb; u_n = 0.5 um
         REQUIRE(rig.sim().bonds().events.size() == 1);
         REQUIRE(rig.has_row());
-        CHECK(rig.sim().form_bonds() == 0);
+        CHECK_THROWS_AS(rig.sim().form_bonds(), mhbs::simulation_error);  // once per run
         CHECK(rig.state() == bond_state::none);
         rig.step_normal(rig.d0() + 1.5e-6);
         CHECK(rig.fn() == Approx(kn_p * 0.5e-6).epsilon(1e-7));

@@ -86,6 +86,13 @@ struct hydrate_bond {
             require_in_open("bond.beta_b", beta_b, 0.0, 2.0);
             check_lcr(l_cr);
             require_in_open_closed("bond.l_min", l_min, 0.0, l_cr, " m (0 < l_min <= l_cr)");
+            // The envelope shape is a function of l_cr (Eq. 10): a hand-set l_cr must come with it.
+            const auto fit = envelope_parameters_from_lcr(l_cr);
+            if (std::abs(fit.f_s - envelope.f_s) > 1e-12 || std::abs(fit.g_s - envelope.g_s) > 1e-12 ||
+                std::abs(fit.f_r - envelope.f_r) > 1e-12 || std::abs(fit.g_r - envelope.g_r) > 1e-12)
+                throw invalid_parameter("bond.envelope", fmt::format("does not match l_cr = {} m (Eq. 10); build the "
+                                                                     "parameters with hydrate_bond::parameters::from()",
+                                                                     l_cr));
         }
     };
 
@@ -101,7 +108,8 @@ struct hydrate_bond {
     template <class S>
     static bool form(const parameters& p, const contact_kinematics<S>& k, S* const* h, std::size_t c) noexcept {
         if (h[state][c] != S(0) || h[mode][c] != S(0)) return false;
-        if (!(p.E > 0.0) || !(-double(k.un) < p.l_cr)) return false;
+        // No hydrate (L <= 0) or no strength (the density term of Eq. 11 can vanish): no bond.
+        if (!(p.E > 0.0) || !(p.sigma_c > 0.0) || !(-double(k.un) < p.l_cr)) return false;
         const double b = p.beta_b * double(k.r_common);
         h[state][c] = S(double(bond_state::intact));
         h[un0][c] = k.un;
