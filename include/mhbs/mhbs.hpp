@@ -10,6 +10,7 @@
 #include "mhbs/core/state_hash.hpp"
 #include "mhbs/integrate/leapfrog.hpp"
 #include "mhbs/io/packing_file.hpp"
+#include "mhbs/measure/measure.hpp"
 #include "mhbs/neighbour/brute_force.hpp"
 #include "mhbs/neighbour/linked_cells.hpp"
 #include "mhbs/neighbour/verlet_list.hpp"
