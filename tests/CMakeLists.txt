@@ -14,7 +14,9 @@ foreach(area IN LISTS mhbs_test_areas)
       add_executable(test_${area} ${area_sources} $<TARGET_OBJECTS:mhbs_catch_main>)
       target_link_libraries(test_${area} PRIVATE mhbs::mhbs mhbs_own_flags Catch2::Catch2)
       target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-      catch_discover_tests(test_${area} TEST_PREFIX "${area}: ")
+      # One OpenMP thread per test process: ctest runs tests side by side, and oversubscribed
+      # OpenMP teams spin. Tests of thread counts set them explicitly.
+      catch_discover_tests(test_${area} TEST_PREFIX "${area}: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
     endif()
   endif()
 endforeach()

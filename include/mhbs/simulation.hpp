@@ -67,6 +67,7 @@ public:
         time_step_settings time_step{};
         double density = 2600.0;  // solid density rho_s (kg/m^3), Table 3
         int threads = 0;          // OpenMP threads; 0 keeps the runtime's default
+        std::size_t parallel_min_items = parallel_threshold;  // smaller loops run on one thread
 
         void validate() const {
             contact.validate();
@@ -289,7 +290,7 @@ private:
         const auto& law = settings_.contact;
         const std::size_t n = c.size();
         const auto& r = particles_.r;
-MHBS_OMP(omp parallel for schedule(static) if (n >= parallel_threshold))
+MHBS_OMP(omp parallel for schedule(static) if (n >= settings_.parallel_min_items))
         for (std::size_t k = 0; k < n; ++k) {
             const std::uint32_t i = c.i[k], j = c.j[k];
             const auto kin = kinematics(i, j);
@@ -321,7 +322,7 @@ MHBS_OMP(omp parallel for schedule(static) if (n >= parallel_threshold))
         auto& p = particles_;
         const auto& c = contacts_;
         const std::size_t n = p.size();
-MHBS_OMP(omp parallel for schedule(static) if (n >= parallel_threshold))
+MHBS_OMP(omp parallel for schedule(static) if (n >= settings_.parallel_min_items))
         for (std::size_t q = 0; q < n; ++q) {
             scalar fx = 0, fy = 0, t = 0;
             for (std::uint32_t e = c.offsets[q]; e < c.offsets[q + 1]; ++e) {
@@ -347,7 +348,7 @@ MHBS_OMP(omp parallel for schedule(static) if (n >= parallel_threshold))
         scalar fastest2 = 0;
         const std::size_t n = particles_.size();
         const int blocks = max_threads();
-MHBS_OMP(omp parallel for schedule(static, 1) reduction(max : fastest2) if (n >= parallel_threshold))
+MHBS_OMP(omp parallel for schedule(static, 1) reduction(max : fastest2) if (n >= settings_.parallel_min_items))
         for (int b = 0; b < blocks; ++b) {
             const std::size_t lo = n * std::size_t(b) / std::size_t(blocks);
             const std::size_t hi = n * std::size_t(b + 1) / std::size_t(blocks);

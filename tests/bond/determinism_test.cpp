@@ -38,6 +38,7 @@ run_result run_cluster(int n, int steps, int threads) {
     scene::settings s;
     s.contact.bond = hb::parameters::from(mhbs::hydrate_properties<mhbs::signed_phase>(274, 10e6));
     s.threads = threads;
+    s.parallel_min_items = 0;  // every loop on the team, so two threads really share the work
     scene sim(s, mhbs::boundary::rigid_walls::box(0.0, 0.0, 0.1 + a * n, 0.1 + a * n), d);
     sim.form_bonds();
     auto& p = sim.particles();
@@ -96,8 +97,8 @@ TEST_CASE("a bonded cluster gives identical bond event logs run after run", "[bo
 }
 
 TEST_CASE("a bonded cluster gives the same bond events with 1 and 2 threads", "[bond][determinism]") {
-    // 48 x 48 discs: about 6,700 contact rows, above the engine's parallel threshold (2,048), so
-    // the force loops really run on two threads.
+    // 48 x 48 discs, about 6,700 contact rows; run_cluster sets parallel_min_items = 0 so the force
+    // loops really run on two threads.
     const auto one = run_cluster(48, 200, 1);
     CHECK(one.formed == 47 * 48 + 47 * 95);
     REQUIRE(one.events.size() >= 100);

@@ -16,6 +16,7 @@ using spec_scene = mhbs::rolling_scene<double>;  // rolling_law, local damping, 
 std::uint64_t hash_after_run(const mhbs::packing& discs, int threads, int steps, std::int64_t* rebuilds = nullptr) {
     spec_scene::settings s;  // spec stiffnesses, mu 0.5, beta 0.5, alpha 0.7, automatic dt
     s.threads = threads;
+    s.parallel_min_items = 0;  // every loop on the team, so two threads really share the work
     s.neighbours.skin = 2e-4;  // small, so the lists are rebuilt (and histories merged) in the run
     s.integration.gravity_y = -9.81;
     const double margin = 5e-3;

@@ -14,8 +14,9 @@ namespace mhbs {
 
 /// Below this many items a loop runs on one thread: waking a team costs more than the work, and on
 /// a shared machine a waiting thread can stall the step (measured: 13 s instead of 1.2 s for a
-/// 1,500-disc generation with 2 threads on a loaded 2-core machine).
-inline constexpr std::size_t parallel_threshold = 2048;
+/// 1,500-disc generation with 2 threads on a loaded 2-core machine, and 87 % of a 1,500-disc
+/// biaxial run's samples inside libgomp's barrier spin at 2,048).
+inline constexpr std::size_t parallel_threshold = 8192;
 
 /// Threads an OpenMP region will use (1 without OpenMP).
 inline int max_threads() noexcept {
