@@ -8,7 +8,7 @@ target_link_libraries(mhbs_catch_main PUBLIC Catch2::Catch2)
 # One test executable per folder under tests/ (tests/<area>/*.cpp -> test_<area>).
 file(GLOB mhbs_test_areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area IN LISTS mhbs_test_areas)
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "consumer" AND NOT area STREQUAL "compile_fail")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "consumer" AND NOT area STREQUAL "compile_fail" AND NOT area STREQUAL "scripts")
     file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     if(area_sources)
       add_executable(test_${area} ${area_sources} $<TARGET_OBJECTS:mhbs_catch_main>)
@@ -20,6 +20,11 @@ foreach(area IN LISTS mhbs_test_areas)
     endif()
   endif()
 endforeach()
+
+if(TARGET biaxial)
+  add_test(NAME protocol.kill_midway_keeps_complete_rows
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/kill_midway.sh $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/kill_midway)
+endif()
 
 add_subdirectory(compile_fail)
 add_subdirectory(consumer)

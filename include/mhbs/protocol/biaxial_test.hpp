@@ -218,16 +218,20 @@ private:
         double err_top = 1, err_bottom = 1, err_mean = 1, unbalanced = 1;
         std::int64_t k = 0;
         for (; k < s_.consolidation_max_steps; ++k) {
-            // Servo (PFC style): platen speed proportional to the stress error, capped by a strain rate.
-            const double v_max = rate * sim.boundary().height();
-            // The platens differ by the membranes' vertical share (the confining force on a chain whose
-            // ends are offset sideways); the servo holds their mean at sigma_3.
-            const double error = target - 0.5 * (platen_stress(sim, true) + platen_stress(sim, false));
-            // PFC's servo gain G = alpha W / (k_w N_c dt) with about one platen contact per d50 of
-            // width: within one step only the platen's own contacts (k_w = 3e10 N/m) respond, so a
-            // gain built on the softer disc stiffness overshoots by k_w / kn_p and oscillates.
-            const double gain = 0.5 * d50_ / (sim.boundary().settings().platen_stiffness * sim.dt());
-            sim.boundary().set_top_velocity(-std::clamp(gain * error, -v_max, v_max));
+            // The top platen is a damped body driven by the load it carries against the target force
+            // (a stress-controlled platen). Its mass is four times the smallest that keeps its own
+            // contacts (about one per d50 of width, 3e10 N/m each) stable at this dt. A proportional
+            // servo with PFC's gain crept (the specimen is far softer than the platen contacts); a
+            // stiffer gain chattered between 0 and 2 MPa.
+            const auto& b = sim.boundary();
+            const double width = b.mean_width();
+            const double platen_mass = 4.0 * (width / d50_) * b.settings().platen_stiffness * sim.dt() * sim.dt();
+            const double unbalanced_force = (0.5 * (platen_stress(sim, true) + platen_stress(sim, false)) - target) * width;
+            double v = sim.boundary().top_velocity();
+            const double sign = v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0);
+            v += (unbalanced_force - 0.7 * std::abs(unbalanced_force) * sign) / platen_mass * sim.dt();
+            const double v_max = rate * b.height();
+            sim.boundary().set_top_velocity(std::clamp(v, -v_max, v_max));
             sim.step();
             if (k % 100 == 99) {
                 err_top = std::abs(platen_stress(sim, true) - target) / target;

@@ -1,0 +1,170 @@
+// The biaxial protocol end to end on small specimens (spec sections 7 and 8).
+//
+// One 300-disc specimen is generated once and shared through a packing file, so every run below
+// sees the same discs; runs are short (a few per cent of axial strain at 2 1/s) to keep CI fast.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "mhbs/io/packing_file.hpp"
+#include "mhbs/protocol/biaxial_output.hpp"
+#include "mhbs/protocol/biaxial_test.hpp"
+#include "mhbs/specimen/layered_compaction.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mhbs::protocol::biaxial_result;
+using mhbs::protocol::biaxial_settings;
+
+const fs::path& work_dir() {
+    static const fs::path dir = [] {
+        fs::path d = fs::temp_directory_path() / "mhbs_protocol_test";
+        fs::remove_all(d);
+        fs::create_directories(d);
+        return d;
+    }();
+    return dir;
+}
+
+const mhbs::specimen::generated_specimen& specimen() {
+    static const auto g = [] {
+        auto s = mhbs::specimen::generation_settings::for_particles(300);
+        s.seed = 7;
+        return mhbs::specimen::generate_specimen(s);
+    }();
+    return g;
+}
+
+std::string packing_path() {
+    static const std::string path = [] {
+        const std::string p = (work_dir() / "specimen.txt").string();
+        mhbs::io::write_packing(p, specimen().discs);
+        return p;
+    }();
+    return path;
+}
+
+biaxial_settings short_test(double temperature, double water_pressure, bool bonds, double max_strain = 0.03) {
+    biaxial_settings s;
+    s.packing_file = packing_path();
+    s.temperature = temperature;
+    s.water_pressure = water_pressure;
+    s.bonds = bonds;
+    s.strain_rate = 2.0;
+    s.max_strain = max_strain;
+    s.sample_strain = 2.5e-4;
+    s.threads = 1;
+    return s;
+}
+
+/// Results are cached by their inputs: several test cases compare the same runs.
+const biaxial_result& run(double temperature, double water_pressure, bool bonds) {
+    static std::map<std::tuple<double, double, bool>, biaxial_result> cache;
+    const auto key = std::make_tuple(temperature, water_pressure, bonds);
+    auto it = cache.find(key);
+    if (it == cache.end())
+        it = cache.emplace(key, mhbs::protocol::biaxial_test(short_test(temperature, water_pressure, bonds)).run()).first;
+    return it->second;
+}
+
+std::vector<std::string> lines_of(const fs::path& file) {
+    std::ifstream in(file);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+}
+
+}  // namespace
+
+TEST_CASE("generation reaches the target void ratio with even layers and small overlaps", "[protocol][specimen]") {
+    // 1,500 discs (the default specimen): 300 per layer. Smaller layers have a sampling spread of
+    // their own (60-disc layers of the 300-disc specimen spread over 0.05 in e_p).
+    auto s = mhbs::specimen::generation_settings::for_particles(1500);
+    const auto g = mhbs::specimen::generate_specimen(s);
+    // The disc count and height follow from e_p = W H / A_solid - 1, so the whole specimen meets the
+    // target to rounding; the layers must also agree with each other.
+    CHECK(std::abs(g.void_ratio - 0.27) / 0.27 < 0.01);
+    double lo = 1e9, hi = -1e9;
+    for (double e : g.layer_void_ratios) {
+        lo = std::min(lo, e);
+        hi = std::max(hi, e);
+    }
+    INFO("layer void ratios from " << lo << " to " << hi);
+    CHECK(hi - lo < 0.01);  // within one percentage point of void ratio of each other
+    CHECK(g.max_overlap < 0.025);
+    CHECK(specimen().max_overlap < 0.025);
+}
+
+TEST_CASE("an unreachable void ratio is refused before any work", "[protocol][specimen]") {
+    auto s = mhbs::specimen::generation_settings::for_particles(300, 0.1);
+    CHECK_THROWS_WITH(mhbs::specimen::generate_specimen(s), Catch::Matchers::Contains("specimen.void_ratio"));
+}
+
+TEST_CASE("consolidation brings platens and membranes to sigma_3", "[protocol][consolidation]") {
+    const auto& r = run(274, 10e6, true);
+    // The servo holds the mean platen stress; the membranes apply sigma_3 by construction (their
+    // horizontal forces sum to sigma_3 H). Each platen differs from the mean by the membranes'
+    // vertical share (measured about 1-2 %).
+    CHECK(r.consolidation_error < 0.005);
+    CHECK(r.consolidation_error_top < 0.03);
+    CHECK(r.consolidation_error_bottom < 0.03);
+    CHECK(r.consolidation_unbalanced < 1e-4);
+    CHECK(std::abs(r.history.front().sigma_3 - 1e6) / 1e6 < 0.005);
+}
+
+TEST_CASE("bonded shear peaks above the unbonded specimen, then softens and dilates", "[protocol][shear]") {
+    const auto& bonded = run(274, 10e6, true);
+    const auto& unbonded = run(274, 10e6, false);
+    INFO("bonded peak " << bonded.peak_q << " Pa at " << bonded.eps_a_at_peak << ", unbonded peak " << unbonded.peak_q);
+    CHECK(bonded.bonds_initial > 300);
+    CHECK(unbonded.bonds_initial == 0);
+    CHECK(bonded.peak_q > 1.5 * unbonded.peak_q);
+    // Softening: the end of the run is well below the peak.
+    CHECK(bonded.history.back().q < 0.8 * bonded.peak_q);
+    // Dilation (eps_v is compression positive): the specimen ends looser than its least volume.
+    double most_compressed = -1;
+    for (const auto& m : bonded.history) most_compressed = std::max(most_compressed, m.eps_v);
+    CHECK(bonded.history.back().eps_v < most_compressed);
+}
+
+TEST_CASE("peak q falls with temperature and rises with water pressure", "[protocol][shear]") {
+    // L(274 K, 10 MPa) = 0.0323 > L(278 K, 10 MPa) = 0.0158: weaker, softer bonds at 278 K.
+    CHECK(run(278, 10e6, true).peak_q < run(274, 10e6, true).peak_q);
+    // L(274 K, 5 MPa) = 0.0206 < L(274 K, 20 MPa) = 0.0557.
+    CHECK(run(274, 5e6, true).peak_q < run(274, 20e6, true).peak_q);
+}
+
+TEST_CASE("the four breakage counters add up to the bonds lost at every row", "[protocol][shear]") {
+    const auto& r = run(274, 10e6, true);
+    REQUIRE(r.history.size() > 10);
+    for (const auto& m : r.history) {
+        const auto broken = m.broken[0] + m.broken[1] + m.broken[2] + m.broken[3];
+        REQUIRE(broken == r.bonds_initial - m.bonds_intact);
+    }
+}
+
+TEST_CASE("a shorter run writes the same first rows of history.csv, bit for bit", "[protocol][output]") {
+    auto write = [](const std::string& name, double max_strain) {
+        auto s = short_test(274, 10e6, true, max_strain);
+        const std::string dir = (work_dir() / name).string();
+        mhbs::protocol::biaxial_output out(dir, s);
+        const auto res = mhbs::protocol::biaxial_test(s).run(out.observer());
+        out.finish(res);
+        return lines_of(fs::path(dir) / "history.csv");
+    };
+    const auto half = write("half", 0.01);
+    const auto full = write("full", 0.02);
+    REQUIRE(half.size() > 20);
+    REQUIRE(full.size() > half.size());
+    for (std::size_t k = 0; k < half.size(); ++k) REQUIRE(half[k] == full[k]);
+    // Every row is complete: as many fields as the header.
+    const auto fields = [](const std::string& line) { return std::count(line.begin(), line.end(), ',') + 1; };
+    for (const auto& line : full) REQUIRE(fields(line) == fields(full.front()));
+    CHECK(fs::exists(work_dir() / "full" / "summary.json"));
+}
