@@ -31,7 +31,7 @@ arguments make_arguments() {
             {"void-ratio", "e", "target planar void ratio (0.19-1; default 0.27)", false},
             {"strain-rate", "1/s", "axial strain rate of the shear stage (default 1; the source used 8.33e-4)", false},
             {"max-strain", "eps", "axial strain at which shearing stops (default 0.15)", false},
-            {"sample-strain", "eps", "axial strain between history rows (default 5e-4)", false},
+            {"sample-strain", "eps", "axial strain between history rows (default 1e-4)", false},
             {"dt", "s|auto", "time step: a fixed value (refused above the stability bound) or auto (default)", false},
             {"dt-safety", "f", "automatic time step as this fraction of dt_crit (default 0.8)", false},
             {"density-scaling", "F", "multiply masses and inertias by F (quasi-static runs; default 1)", false},
@@ -57,7 +57,7 @@ mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
     s.confining = a.number("confining", 1.0e6);
     s.strain_rate = a.number("strain-rate", 1.0);
     s.max_strain = a.number("max-strain", 0.15);
-    s.sample_strain = a.number("sample-strain", 5.0e-4);
+    s.sample_strain = a.number("sample-strain", 1.0e-4);
     s.bonds = !a.has("no-bonds");
     const std::string phase = a.text("phase", "paper");
     if (phase == "paper") s.phase = mhbs::protocol::phase_choice::paper;

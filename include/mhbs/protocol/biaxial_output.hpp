@@ -1,7 +1,8 @@
 // The result folder of a biaxial test, written as the test goes so a crash loses nothing computed:
 //   history.csv   one row per sample interval, flushed at once (deterministic: no wall-clock in it)
 //   timing.csv    wall-clock and steps per second per row (separate, since it differs run to run)
-//   particles_<S>.csv  disc state at the named states
+//   particles_<S>.csv  disc state at the named states; broken_bonds_<S>.csv (midpoint, mode 1-4)
+//                      and contacts_<S>.csv (centres of the pair, normal force) with it
 //   summary.json  written (atomically) at the end
 // Pictures are drawn by a callback so the layer that draws them stays separate from the physics.
 #pragma once
@@ -196,6 +197,18 @@ private:
     chart_writer charts_;
     std::string picture_states_ = "OBE";
 
+    template <std::size_t N>
+    static void write_rows(const std::string& path, const char* header, const std::vector<std::array<double, N>>& rows) {
+        auto out = fmt::output_file(path + ".tmp");
+        out.print("{}\n", header);
+        for (const auto& row : rows) {
+            for (std::size_t k = 0; k < N; ++k) out.print("{}{:.17g}", k ? "," : "", row[k]);
+            out.print("\n");
+        }
+        out.close();
+        std::filesystem::rename(path + ".tmp", path);
+    }
+
     void write_snapshot(const specimen_snapshot& s) const {
         {
             const std::string path = fmt::format("{}/particles_{}.csv", dir_, s.state);
@@ -206,6 +219,8 @@ private:
             out.close();
             std::filesystem::rename(path + ".tmp", path);
         }
+        write_rows(fmt::format("{}/broken_bonds_{}.csv", dir_, s.state), "x,y,mode", s.broken_bonds);
+        write_rows(fmt::format("{}/contacts_{}.csv", dir_, s.state), "x_i,y_i,x_j,y_j,fn", s.forces);
         if (pictures_ && picture_states_.find(s.state) != std::string::npos) pictures_(s, dir_);
     }
 };

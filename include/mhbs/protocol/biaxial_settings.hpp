@@ -31,7 +31,7 @@ struct biaxial_settings {
 
     double strain_rate = 1.0;      // axial strain rate during shear (1/s); the source used 8.33e-4
     double max_strain = 0.15;      // end of shear (axial strain)
-    double sample_strain = 5.0e-4; // one history row per this much axial strain
+    double sample_strain = 1.0e-4; // one history row per this much axial strain (resolves a peak at 0.02 %)
     double ramp_strain = 5.0e-4;   // the platen reaches full speed after this much axial strain
 
     time_step_settings time_step{};
