@@ -125,6 +125,7 @@ struct hydrate_bond {
     static contact_force<S> apply(const parameters& p, const contact_kinematics<S>& k, S* const* h,
                                   std::size_t c) noexcept {
         const S st = h[state][c];
+        if (st == S(0)) return {S(0), S(0), S(0)};  // most rows: no bond (never formed, or deleted)
         const bool intact = st == S(1);
         const bool debris = st == S(2);
         const S kn_b = h[kn][c];
@@ -138,13 +139,29 @@ struct hydrate_bond {
 
         // Eq. 8 on the intact bond's trial forces, resistances of Eq. 9.
         const S r_tb = b * S(p.sigma_t), r_cb = b * S(p.sigma_c);
-        const S fn_env = std::clamp(fn_trial, -r_tb, r_cb);
-        const S r_sb = ::mhbs::shear_resistance<S>(fn_env, r_tb, r_cb, S(p.mu_b), S(p.envelope.g_s), S(p.envelope.f_s));
-        const S r_rb = ::mhbs::rolling_resistance<S>(fn_env, r_tb, r_cb, b, S(p.envelope.g_r), S(p.envelope.f_r));
         const bool fails_tension = fn_trial < -r_tb;
         const bool fails_compression = fn_trial > r_cb;
-        const S rs2 = r_sb * r_sb, rr2 = r_rb * r_rb;
-        const bool fails_shear = fs_trial * fs_trial * rr2 + m_trial * m_trial * rs2 >= rs2 * rr2;
+        bool fails_shear = false;
+        if (intact && !fails_tension && !fails_compression) {
+            // The envelope shape x (1 + g (ln 1/x)^f) is at least x, so R_sb >= mu_b R_cb x and
+            // R_rb >= B R_cb x / 6. When the trial forces are inside that smaller ellipse the bond
+            // holds and the log and pow of Eq. 9 (half the bonded scene's time) are not needed.
+            const S span = r_cb + r_tb;
+            const S x = span > S(0) ? (fn_trial + r_tb) / span : S(0);
+            const S rs_lo = S(p.mu_b) * r_cb * x, rr_lo = b * r_cb * x / S(6);
+            const S rs_lo2 = rs_lo * rs_lo, rr_lo2 = rr_lo * rr_lo;
+            const bool surely_holds =
+                fs_trial * fs_trial * rr_lo2 + m_trial * m_trial * rs_lo2 < rs_lo2 * rr_lo2;
+            if (!surely_holds) {
+                const S fn_env = std::clamp(fn_trial, -r_tb, r_cb);
+                const S r_sb = ::mhbs::shear_resistance<S>(fn_env, r_tb, r_cb, S(p.mu_b), S(p.envelope.g_s),
+                                                           S(p.envelope.f_s));
+                const S r_rb = ::mhbs::rolling_resistance<S>(fn_env, r_tb, r_cb, b, S(p.envelope.g_r),
+                                                             S(p.envelope.f_r));
+                const S rs2 = r_sb * r_sb, rr2 = r_rb * r_rb;
+                fails_shear = fs_trial * fs_trial * rr2 + m_trial * m_trial * rs2 >= rs2 * rr2;
+            }
+        }
         const bond_failure failure = fails_tension       ? bond_failure::tension
                                      : fails_compression ? bond_failure::compression
                                      : fails_shear       ? (fn_trial < S(0) ? bond_failure::shear_tension
