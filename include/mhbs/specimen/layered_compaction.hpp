@@ -36,11 +36,13 @@ struct generation_settings {
     double void_ratio = 0.27;  // target planar void ratio e_p, Table 3
     size_distribution psd = size_distribution::uniform();
     int layers = 5;                 // N
-    double under_compaction = 0.0;  // U_1 (with equal-area layers and no gravity, 0 gave the most even layers)
+    double under_compaction = 0.0;  // U_1 of the first pass; negative values over-compact the lower layers
+    int tuning_passes = 2;          // extra passes that re-tune U_1 while layers differ by more than 1 %
     double friction = 0.0;          // inter-particle friction while generating (0: densest, most even)
     double density = 2600.0;        // rho_s (kg/m^3)
     double density_scaling = 100.0; // mass scaling while generating (quasi-static, faster)
-    int compaction_steps = 3000;    // steps for the top wall's travel per layer
+    int compaction_steps = 3000;    // steps for the top wall's travel per layer (more if the cap below binds)
+    double max_lid_speed = 2.0;     // top wall speed cap while compacting (m/s)
     int relax_steps = 3000;         // at most this many steps to settle each layer
     std::uint64_t seed = 1;
     int threads = 0;
@@ -69,12 +71,14 @@ struct generation_settings {
         require_in_closed("specimen.void_ratio", void_ratio, void_ratio_min, void_ratio_max,
                           " (denser targets are unreachable for random disc packings)");
         require_in_closed("specimen.layers", layers, 1, 50);
-        require_in_half_open("specimen.under_compaction", under_compaction, 0.0, 1.0);
+        require_in_open("specimen.under_compaction", under_compaction, -0.5, 1.0);
+        require_in_closed("specimen.tuning_passes", tuning_passes, 0, 10);
         require_non_negative("specimen.friction", friction);
         require_positive("specimen.density", density);
         require_positive("specimen.density_scaling", density_scaling);
         require_positive("specimen.compaction_steps", compaction_steps);
         require_positive("specimen.relax_steps", relax_steps);
+        require_positive("specimen.max_lid_speed", max_lid_speed);
         if (width < 4 * psd.d_max() || height < 4 * psd.d_max())
             throw invalid_parameter("specimen.width", width,
                                     fmt::format(">= 4 d_max ({} m) in both directions", 4 * psd.d_max()));
@@ -91,6 +95,7 @@ struct generated_specimen {
     double void_ratio = 0;                // W H / solid area - 1
     double max_overlap = 0;               // largest disc-disc overlap / mean radius
     double mean_radius = 0;
+    double under_compaction = 0;          // U_1 of the pass kept
     std::int64_t steps = 0;
 };
 
@@ -134,7 +139,9 @@ inline std::vector<double> band_void_ratios(const packing& p, double width, doub
 
 }  // namespace detail
 
-inline generated_specimen generate_specimen(const generation_settings& s, const generation_progress& progress = {}) {
+namespace detail {
+
+inline generated_specimen generate_pass(const generation_settings& s, double u1, const generation_progress& progress) {
     s.validate();
     const std::size_t n = s.particle_count();
     std::mt19937_64 rng(s.seed);
@@ -181,7 +188,7 @@ inline generated_specimen generate_specimen(const generation_settings& s, const 
         double layer_solid = 0;
         for (double r : layer_radii) layer_solid += std::numbers::pi * r * r;
 
-        const double u = layers > 1 ? s.under_compaction * (1.0 - double(layer - 1) / double(layers - 1)) : 0.0;
+        const double u = layers > 1 ? u1 * (1.0 - double(layer - 1) / double(layers - 1)) : 0.0;
         const double target = height / layers * ((layer - 1) + (1.0 + u));
         const double base = previous_target;
         previous_target = target;
@@ -192,7 +199,9 @@ inline generated_specimen generate_specimen(const generation_settings& s, const 
         scene sim(sim_settings, boundary::rigid_walls::box(0.0, 0.0, s.width, std::max(top, target)), p);
         auto& lid = sim.boundary().walls[2];
         const double travel = std::max(0.0, lid.y0 - target);
-        const double speed = travel / (double(s.compaction_steps) * sim.dt());
+        // Discs the lid hits take its speed; with scaled masses an impact at v overlaps by about
+        // v sqrt(m / kn), so the lid is capped (an uncapped 11 m/s lid blew up a 24,000-disc layer).
+        const double speed = std::min(travel / (double(s.compaction_steps) * sim.dt()), s.max_lid_speed);
         lid.vy = lid.vx = 0;
         lid.vy = -speed;
         while (lid.y0 - speed * sim.dt() > target) sim.step();
@@ -235,7 +244,40 @@ inline generated_specimen generate_specimen(const generation_settings& s, const 
         out.max_overlap = std::max(out.max_overlap, (p.r[pr.i] + p.r[pr.j] - d) / out.mean_radius);
     }
     out.discs = std::move(p);
+    out.under_compaction = u1;
     return out;
+}
+
+}  // namespace detail
+
+/// Generates the specimen; while the layer void ratios differ by more than 1 % of the target, U_1
+/// is re-tuned from the trend of void ratio with height and the specimen made again (same seed).
+inline generated_specimen generate_specimen(const generation_settings& s, const generation_progress& progress = {}) {
+    s.validate();
+    double u1 = s.under_compaction;
+    generated_specimen best = detail::generate_pass(s, u1, progress);
+    for (int pass = 0; pass < s.tuning_passes && s.layers > 1; ++pass) {
+        const auto& e = best.layer_void_ratios;
+        const auto [lo, hi] = std::minmax_element(e.begin(), e.end());
+        if (*hi - *lo <= 0.01 * s.void_ratio) break;
+        // Least-squares slope of e against the layer index; a layer squeezed by a fraction dU of its
+        // height loses about (1 + e) dU of void ratio, and U falls linearly from U_1 to 0.
+        const double n = double(e.size()), mid = (n - 1) / 2;
+        double num = 0, den = 0;
+        for (std::size_t i = 0; i < e.size(); ++i) {
+            num += (double(i) - mid) * e[i];
+            den += (double(i) - mid) * (double(i) - mid);
+        }
+        const double slope = num / den;
+        u1 = std::clamp(u1 + slope * (n - 1) / (1.0 + s.void_ratio), -0.45, 0.95);
+        auto next = detail::generate_pass(s, u1, progress);
+        const auto spread = [](const std::vector<double>& v) {
+            const auto [a, b] = std::minmax_element(v.begin(), v.end());
+            return *b - *a;
+        };
+        if (spread(next.layer_void_ratios) < spread(best.layer_void_ratios)) best = std::move(next);
+    }
+    return best;
 }
 
 }  // namespace mhbs::specimen
