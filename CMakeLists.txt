@@ -51,6 +51,10 @@ add_library(mhbs_own_flags INTERFACE)
 target_compile_options(mhbs_own_flags INTERFACE -Wall -Wextra -Wpedantic
   # GCC 12 reports a false -Wrestrict inside std::string (GCC bug 105329).
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
+# No errno from sqrt and no trapping on 1/0 in a select: without these GCC keeps branches in the
+# contact and integration loops and does not vectorise them (results are unchanged: mhbs reads no
+# errno and installs no FP trap handler). Consumers are advised to add them too (docs/performance.md).
+target_compile_options(mhbs_own_flags INTERFACE -fno-math-errno -fno-trapping-math)
 if(MHBS_NATIVE)
   target_compile_options(mhbs_own_flags INTERFACE -march=native)
 endif()

@@ -45,7 +45,7 @@ WORK=${WORK:-$ROOT/build-peers}
 RESULTS=$ROOT/benchmarks/results
 MACHINE=${MACHINE:-$( (grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | tr -s ' ' | sed 's/^ //; s/(R)//g; s/(TM)//g; s/ CPU.*//'
                        ) | tr 'A-Z ' 'a-z-' | tr -cd 'a-z0-9-')-$(nproc)core}
-CXXFLAGS=${CXXFLAGS:--O3 -DNDEBUG -march=native}
+CXXFLAGS=${CXXFLAGS:--O3 -DNDEBUG -march=native -fno-math-errno -fno-trapping-math}
 
 need=()
 command -v lmp >/dev/null || need+=(lammps)

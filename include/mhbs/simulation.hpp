@@ -285,24 +285,55 @@ private:
     }
 
     void compute_contact_forces() {
+        const std::size_t n = contacts_.size();
+        const int blocks = n >= settings_.parallel_min_items ? max_threads() : 1;
+        // Parallel over fixed blocks; each block is one plain vectorisable loop (an OpenMP-outlined
+        // loop reads its shared pointers through a struct and does not vectorise).
+MHBS_OMP(omp parallel for schedule(static, 1) if (blocks > 1))
+        for (int b = 0; b < blocks; ++b)
+            force_block(n * std::size_t(b) / std::size_t(blocks), n * std::size_t(b + 1) / std::size_t(blocks));
+    }
+
+    void force_block(std::size_t begin, std::size_t end) {
         auto h = contacts_.history_columns();
         auto& c = contacts_;
         const auto& law = settings_.contact;
-        const std::size_t n = c.size();
-        const auto& r = particles_.r;
-MHBS_OMP(omp parallel for schedule(static) if (n >= settings_.parallel_min_items))
-        for (std::size_t k = 0; k < n; ++k) {
-            const std::uint32_t i = c.i[k], j = c.j[k];
-            const auto kin = kinematics(i, j);
-            const auto f = contact_law::evaluate(law, kin, h.data(), k);
-            c.fn[k] = f.fn;
-            c.fs[k] = f.fs;
-            c.m[k] = f.m;
+        const auto& p = particles_;
+        // Raw restrict pointers: through the vectors' members the compiler must assume every store
+        // may change the next iteration's inputs, and it gives up on vectorising the loop.
+        const std::uint32_t* __restrict ci = c.i.data();
+        const std::uint32_t* __restrict cj = c.j.data();
+        const scalar* __restrict x = p.x.data();
+        const scalar* __restrict y = p.y.data();
+        const scalar* __restrict vx = p.vx.data();
+        const scalar* __restrict vy = p.vy.data();
+        const scalar* __restrict w = p.w.data();
+        const scalar* __restrict r = p.r.data();
+        scalar* __restrict fn = c.fn.data();
+        scalar* __restrict fs = c.fs.data();
+        scalar* __restrict m = c.m.data();
+        scalar* __restrict fx = c.fx.data();
+        scalar* __restrict fy = c.fy.data();
+        scalar* __restrict torque = c.torque.data();
+        scalar* const* __restrict hist = h.data();
+        const scalar dt = scalar(dt_);
+        const auto& box = boundary_;
+MHBS_OMP(omp simd)
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::uint32_t i = ci[k], j = cj[k];
+            scalar dx = x[j] - x[i], dy = y[j] - y[i];
+            box.minimum_image(dx, dy);
+            const auto kin = contact::compute_kinematics<scalar>(dx, dy, r[i], r[j], vx[j] - vx[i], vy[j] - vy[i],
+                                                                 w[i], w[j], dt);
+            const auto f = contact_law::evaluate(law, kin, hist, k);
+            fn[k] = f.fn;
+            fs[k] = f.fs;
+            m[k] = f.m;
             // Force on i: -Fn n + Fs t with t = (-ny, nx).
-            c.fx[k] = -f.fn * kin.nx - f.fs * kin.ny;
-            c.fy[k] = -f.fn * kin.ny + f.fs * kin.nx;
-            c.torque_i[k] = f.fs * r[i] + f.m;
-            c.torque_j[k] = f.fs * r[j] - f.m;
+            fx[k] = -f.fn * kin.nx - f.fs * kin.ny;
+            fy[k] = -f.fn * kin.ny + f.fs * kin.nx;
+            torque[2 * k] = f.fs * r[i] + f.m;
+            torque[2 * k + 1] = f.fs * r[j] - f.m;
         }
     }
 
@@ -326,17 +357,13 @@ MHBS_OMP(omp parallel for schedule(static) if (n >= settings_.parallel_min_items
         for (std::size_t q = 0; q < n; ++q) {
             scalar fx = 0, fy = 0, t = 0;
             for (std::uint32_t e = c.offsets[q]; e < c.offsets[q + 1]; ++e) {
+                // Branch-free: disc j receives the opposite force; the entry indexes its moment.
                 const std::uint32_t entry = c.incidence[e];
                 const std::uint32_t k = entry >> 1;
-                if (entry & 1u) {
-                    fx -= c.fx[k];
-                    fy -= c.fy[k];
-                    t += c.torque_j[k];
-                } else {
-                    fx += c.fx[k];
-                    fy += c.fy[k];
-                    t += c.torque_i[k];
-                }
+                const scalar sign = scalar(1) - scalar(2) * scalar(entry & 1u);
+                fx += sign * c.fx[k];
+                fy += sign * c.fy[k];
+                t += c.torque[entry];
             }
             p.fx[q] = fx;
             p.fy[q] = fy;

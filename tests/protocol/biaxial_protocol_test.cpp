@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "mhbs/io/packing_file.hpp"
 #include "mhbs/protocol/biaxial_output.hpp"
 #include "mhbs/protocol/biaxial_test.hpp"
@@ -24,7 +26,8 @@ using mhbs::protocol::biaxial_settings;
 
 const fs::path& work_dir() {
     static const fs::path dir = [] {
-        fs::path d = fs::temp_directory_path() / "mhbs_protocol_test";
+        // One folder per process: ctest runs test cases side by side as separate processes.
+        fs::path d = fs::temp_directory_path() / ("mhbs_protocol_test_" + std::to_string(::getpid()));
         fs::remove_all(d);
         fs::create_directories(d);
         return d;

@@ -35,8 +35,11 @@ struct linear_coulomb {
     static result<S> apply(const parameters& p, const contact_kinematics<S>& k, S& fs) noexcept {
         const S fn = k.un >= S(0) ? S(p.kn) * k.un : S(0);
         const S cap = S(p.mu) * fn;
-        fs = std::clamp(fs + S(p.ks) * k.dus, -cap, cap);
-        return {fn, fs};
+        const S trial = fs + S(p.ks) * k.dus;
+        // Selects on values, not std::clamp on references, so the loop stays vectorisable.
+        const S capped = trial > cap ? cap : (trial < -cap ? -cap : trial);
+        fs = capped;
+        return {fn, capped};
     }
 };
 
