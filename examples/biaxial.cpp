@@ -3,6 +3,7 @@
 // (history.csv, summary.json, pictures) as it goes.
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <string>
 
 #include <fmt/format.h>
@@ -131,9 +132,10 @@ int main(int argc, char** argv) {
                        res.history.back().broken[3],
                    res.history.back().broken[0], res.history.back().broken[1], res.history.back().broken[2],
                    res.history.back().broken[3], res.steps, res.wall_seconds, double(res.steps) / res.wall_seconds);
-        fmt::print("results in {}/ (history.csv, summary.json, stress_strain.png, specimen_O.png, specimen_B.png, "
-                   "specimen_E.png)\n",
-                   out);
+        std::string pictures;
+        for (const char* name : {"stress_strain.png", "specimen_O.png", "specimen_B.png", "specimen_E.png"})
+            if (std::filesystem::exists(out + "/" + name)) pictures += fmt::format(", {}", name);
+        fmt::print("results in {}/ (history.csv, summary.json{})\n", out, pictures);
     } catch (const mhbs::invalid_parameter& e) {
         fmt::print(stderr, "biaxial: {}\n", e.what());
         return 2;

@@ -1,6 +1,7 @@
 // Umbrella header: everything mhbs offers. Fine-grained headers can be included alone.
 #pragma once
 
+#include "mhbs/boundary/flexible_membrane.hpp"
 #include "mhbs/boundary/periodic_box.hpp"
 #include "mhbs/boundary/rigid_walls.hpp"
 #include "mhbs/contact/contact_law.hpp"
@@ -14,5 +15,10 @@
 #include "mhbs/neighbour/brute_force.hpp"
 #include "mhbs/neighbour/linked_cells.hpp"
 #include "mhbs/neighbour/verlet_list.hpp"
+#include "mhbs/protocol/biaxial_output.hpp"
+#include "mhbs/protocol/biaxial_pictures.hpp"
+#include "mhbs/protocol/biaxial_test.hpp"
+#include "mhbs/scene/mh_biaxial.hpp"
 #include "mhbs/scene/scenes.hpp"
+#include "mhbs/specimen/layered_compaction.hpp"
 #include "mhbs/simulation.hpp"

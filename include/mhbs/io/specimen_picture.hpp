@@ -205,7 +205,11 @@ inline void write_specimen_svg(const specimen_view& v, const std::string& path, 
     }
 
     // Broken bonds, one path per kind.
-    const double s = std::clamp(0.8 * r_px, 2.5, 6.0);
+    // Marks shrink where they are dense (late in a bonded test nearly every contact has broken), so
+    // the mosaic under them stays readable.
+    const double density = v.x.empty() ? 0.0 : double(v.marks.size()) / double(v.x.size());
+    const double crowding = density > 0.3 ? std::sqrt(0.3 / density) : 1.0;
+    const double s = std::clamp(0.8 * r_px * crowding, 1.2, 6.0);
     for (int kind = 0; kind <= 4; ++kind) {
         if (kind_count[static_cast<std::size_t>(kind)] == 0) continue;
         std::string d;

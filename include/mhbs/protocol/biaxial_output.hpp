@@ -1,6 +1,6 @@
 // The result folder of a biaxial test, written as the test goes so a crash loses nothing computed:
 //   history.csv   one row per sample interval, flushed at once (deterministic: no wall-clock in it)
-//   timing.csv    wall-clock and steps per second per row (separate, since it differs run to run)
+//   timing.csv    wall-clock seconds per row (separate, since it differs run to run)
 //   particles_<S>.csv  disc state at the named states; broken_bonds_<S>.csv (midpoint, mode 1-4)
 //                      and contacts_<S>.csv (centres of the pair, normal force) with it
 //   summary.json  written (atomically) at the end
@@ -96,7 +96,10 @@ public:
             if (terminal.sample) terminal.sample(m, res);
         };
         o.snapshot = [this](char state, const biaxial_simulation& sim, const biaxial_result& res) {
-            const double eps = res.history.empty() ? 0.0 : res.history.back().eps_a;
+            // Named states are pushed before their snapshot; the peak is the latest sample.
+            const double eps = state == 'B'   ? res.history.back().eps_a
+                               : state == 'O' ? 0.0
+                                              : res.states.back().eps_a;
             if (state == 'B') {
                 peak_ = take_snapshot('B', sim, eps);  // kept until the peak is known
                 return;

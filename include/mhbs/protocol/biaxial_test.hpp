@@ -2,8 +2,8 @@
 //
 //   (1) generate the unbonded specimen between rigid walls (or read a packing file);
 //   (2) replace the side walls by flexible membranes;
-//   (3) consolidate: membranes apply sigma_3, the top platen is servo-controlled to sigma_3 until
-//       both platens are within tolerance and the unbalanced force ratio is below its bound;
+//   (3) consolidate: membranes apply sigma_3, a stress-controlled top platen brings the mean platen
+//       stress to sigma_3 (within tolerance) and the unbalanced force ratio below its bound;
 //   (4) form MH bonds with the properties at (T, sigma_w) (none with bonds off, or where L <= 0);
 //   (5) shear: the top platen moves down at eps_dot H0; the membranes keep holding sigma_3.
 //
@@ -317,7 +317,6 @@ private:
         res.history.push_back(start);
         res.states.push_back({'O', 0.0, start.q});
         if (obs.sample) obs.sample(start, res);
-        if (obs.snapshot) obs.snapshot('O', sim, res);
 
         const std::array<std::pair<char, double>, 3> fixed{{{'C', 0.02}, {'D', 0.06}, {'E', 0.10}}};
         std::size_t next_fixed = 0;
@@ -331,6 +330,9 @@ private:
             sim.set_bond_tag(eps);
             sim.boundary().set_top_velocity(v_target * std::min(1.0, (sim.time() - t_shear) / ramp_time));
             sim.step();
+            // O is drawn after the first step of shear (the platen has barely moved): forming bonds
+            // rebuilt the contact list, whose force columns are filled again only by a step.
+            if (sim.step_count() == step0 + 1 && obs.snapshot) obs.snapshot('O', sim, res);
             const double eps_now = (h0 - sim.boundary().height()) / h0;
             while (next_fixed < fixed.size() && eps_now >= fixed[next_fixed].second &&
                    fixed[next_fixed].second <= s_.max_strain + 1e-12) {
@@ -349,10 +351,16 @@ private:
             m.wall_seconds = detail::clock_seconds() - t_start;
             res.history.push_back(m);
             if (obs.sample) obs.sample(m, res);
-            // A: the secant modulus falls below 70 % of its early value (the curve leaves the line).
+            // A, initial yield: with bonds, when 1 % of them have broken (bonded specimens peak within a
+            // few 1e-4 of strain, before a modulus-based rule can see anything); without bonds, when
+            // the secant modulus falls below 70 % of its early value (the curve leaves the line).
             const double secant = m.eps_a > 0 ? m.q / m.eps_a : 0.0;
-            if (m.eps_a <= 0.002) initial_modulus = std::max(initial_modulus, secant);
-            if (!yielded && m.eps_a > 0.002 && initial_modulus > 0 && secant < 0.7 * initial_modulus) {
+            const double early = 5 * s_.sample_strain;
+            if (m.eps_a <= early) initial_modulus = std::max(initial_modulus, secant);
+            const bool yield_now = res.bonds_initial > 0
+                                       ? broken_now >= 0.01 * double(res.bonds_initial)
+                                       : (m.eps_a > early && initial_modulus > 0 && secant < 0.7 * initial_modulus);
+            if (!yielded && yield_now) {
                 yielded = true;
                 res.states.push_back({'A', m.eps_a, m.q});
                 if (obs.snapshot) obs.snapshot('A', sim, res);
