@@ -29,8 +29,10 @@ struct rolling_resistance {
     template <class S>
     static S apply(const parameters& p, const contact_kinematics<S>& k, S kn, S fn, S& m) noexcept {
         const S cap = fn * S(p.beta) * k.r_common / S(6);
-        m = std::clamp(m - stiffness(p, kn, k.r_common) * k.dtheta, -cap, cap);
-        return m;
+        const S trial = m - stiffness(p, kn, k.r_common) * k.dtheta;
+        const S capped = trial > cap ? cap : (trial < -cap ? -cap : trial);  // value selects vectorise
+        m = capped;
+        return capped;
     }
 };
 

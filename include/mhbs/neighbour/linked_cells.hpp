@@ -84,11 +84,7 @@ MHBS_OMP(omp parallel for schedule(static, 1))
                     const std::size_t q = std::size_t(qy * nx + qx);
                     for (std::uint32_t s = start[q]; s < start[q + 1]; ++s) {
                         const std::uint32_t b2 = sorted[s];
-                        if (b2 <= a) continue;
-                        S dx = p.x[b2] - p.x[a], dy = p.y[b2] - p.y[a];
-                        box.minimum_image(dx, dy);
-                        const double reach = double(p.r[a]) + double(p.r[b2]) + margin;
-                        if (double(dx) * dx + double(dy) * dy < reach * reach) partners.push_back(b2);
+                        if (b2 > a && within_reach(p, box, a, b2, margin)) partners.push_back(b2);
                     }
                 }
             std::sort(partners.begin(), partners.end());
@@ -105,10 +101,7 @@ MHBS_OMP(omp parallel for schedule(static, 1))
 
 /// Cells rebuilt every step (skin 0 by default).
 struct linked_cells {
-    struct parameters {
-        double skin = 0.0;  // search margin (m); 0 rebuilds every step
-        void validate() const { require_non_negative("neighbour.skin", skin); }
-    };
+    using parameters = every_step_parameters;
 
     template <class S, class Boundary>
     static void candidates(const particle_store<S>& p, const Boundary& box, double margin,
