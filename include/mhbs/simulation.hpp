@@ -9,7 +9,8 @@
 //   2. contact forces per contact into contact columns (parallel, no shared writes);
 //   3. gather per particle through the CSR incidence index (parallel, fixed order);
 //   4. boundary forces (walls, membranes) in a fixed serial order;
-//   5. integrate, move the boundary, watch for NaN or a blow-up.
+//   5. integrate (which also reports the fastest disc and a NaN probe), move the boundary, watch
+//      for NaN or a blow-up.
 // Steps 2, 3 and 5 write each output from exactly one loop iteration, so the result is the same
 // bits for any number of threads.
 #pragma once
@@ -108,9 +109,11 @@ public:
         if constexpr (contact_law::has_bond) collect_bond_failures();
         gather_forces();
         boundary_.apply(particles_);
-        const scalar fastest2 = integrate();
+        const auto report = integrate();
         boundary_.advance(particles_, dt_);
-        watch(fastest2);
+        watch(report);
+        // Upper bound of any disc's travel since the rebuild, for the Verlet trigger: no extra pass.
+        travel_bound_ += std::sqrt(double(report.fastest2)) * dt_;
         time_ += dt_;
         ++steps_;
     }
@@ -216,8 +219,7 @@ public:
             return contact_law::keeps_alive(cold_history().data(), c);
         });
         boundary_.rebuild(particles_, margin);
-        reference_x_.assign(particles_.x.begin(), particles_.x.begin() + std::ptrdiff_t(particles_.size()));
-        reference_y_.assign(particles_.y.begin(), particles_.y.begin() + std::ptrdiff_t(particles_.size()));
+        travel_bound_ = 0.0;
         force_rebuild_ = false;
         ++rebuilds_;
         update_time_step();
@@ -229,7 +231,7 @@ private:
     particle_store<scalar> particles_;
     contacts_type contacts_;
     std::vector<particle_pair> candidates_;
-    std::vector<scalar> reference_x_, reference_y_;
+    double travel_bound_ = 0;  // sum over steps of the largest speed times dt since the rebuild
     stiffness_sums stiffness_;
     critical_step critical_;
     double dt_ = 0, time_ = 0, r_min_ = 1;
@@ -267,13 +269,7 @@ private:
     [[nodiscard]] bool needs_rebuild() const noexcept {
         const double skin = settings_.neighbours.skin;
         if (force_rebuild_ || skin <= 0.0) return true;
-        double moved2 = 0;
-        for (std::size_t k = 0; k < particles_.size(); ++k) {
-            scalar dx = particles_.x[k] - reference_x_[k], dy = particles_.y[k] - reference_y_[k];
-            boundary_.minimum_image(dx, dy);
-            moved2 = std::max(moved2, double(dx) * dx + double(dy) * dy);
-        }
-        return 2.0 * std::sqrt(moved2) + boundary_.displacement_since_rebuild() >= skin;
+        return 2.0 * travel_bound_ + boundary_.displacement_since_rebuild() >= skin;
     }
 
     contact::contact_kinematics<scalar> kinematics(std::size_t i, std::size_t j) const noexcept {
@@ -328,7 +324,7 @@ MHBS_OMP(omp simd)
             const auto f = contact_law::evaluate(law, kin, hist, k);
             fn[k] = f.fn;
             fs[k] = f.fs;
-            m[k] = f.m;
+            if constexpr (contact_law::has_rolling || contact_law::has_bond) m[k] = f.m;  // else stays 0
             // Force on i: -Fn n + Fs t with t = (-ny, nx).
             fx[k] = -f.fn * kin.nx - f.fs * kin.ny;
             fy[k] = -f.fn * kin.ny + f.fs * kin.nx;
@@ -371,28 +367,32 @@ MHBS_OMP(omp parallel for schedule(static) if (n >= settings_.parallel_min_items
         }
     }
 
-    scalar integrate() {
-        scalar fastest2 = 0;
+    integrate::step_report<scalar> integrate() {
+        scalar fastest2 = 0, probe = 0;
         const std::size_t n = particles_.size();
         const int blocks = max_threads();
-MHBS_OMP(omp parallel for schedule(static, 1) reduction(max : fastest2) if (n >= settings_.parallel_min_items))
+MHBS_OMP(omp parallel for schedule(static, 1) reduction(max : fastest2) reduction(+ : probe) if (n >= settings_.parallel_min_items))
         for (int b = 0; b < blocks; ++b) {
             const std::size_t lo = n * std::size_t(b) / std::size_t(blocks);
             const std::size_t hi = n * std::size_t(b + 1) / std::size_t(blocks);
-            fastest2 = std::max(fastest2, integrator::step(settings_.integration, particles_, scalar(dt_), lo, hi));
+            const auto r = integrator::step(settings_.integration, particles_, scalar(dt_), lo, hi);
+            fastest2 = std::max(fastest2, r.fastest2);
+            probe += r.probe;
         }
-        return fastest2;
+        return {fastest2, probe};
     }
 
-    void watch(scalar fastest2) const {
+    void watch(const integrate::step_report<scalar>& report) const {
         const auto& p = particles_;
-        // A NaN never wins a max, so look for it directly (cheap: one pass over two columns).
-        if (!std::isfinite(double(fastest2)))
+        // A NaN never wins a max, so the probe (a sum of zeros) catches it; only then is the culprit
+        // looked for.
+        if (!std::isfinite(double(report.fastest2)) || !(report.probe == scalar(0))) {
+            for (std::size_t k = 0; k < p.size(); ++k)
+                if (!std::isfinite(double(p.x[k]) + double(p.y[k]) + double(p.w[k])))
+                    throw simulation_error(steps_, fmt::format("non-finite state of particle {} (x, y or spin is NaN)", k));
             throw simulation_error(steps_, "non-finite velocity: the run became unstable");
-        for (std::size_t k = 0; k < p.size(); ++k)
-            if (!std::isfinite(double(p.x[k]) + double(p.y[k]) + double(p.w[k])))
-                throw simulation_error(steps_, fmt::format("non-finite state of particle {} (x, y or spin is NaN)", k));
-        const double travel = std::sqrt(double(fastest2)) * dt_;
+        }
+        const double travel = std::sqrt(double(report.fastest2)) * dt_;
         if (travel > 0.1 * r_min_)
             throw simulation_error(steps_, fmt::format("blow-up: a disc moved {:.3g} m in one step, more than a tenth "
                                                        "of the smallest radius ({:.3g} m); dt = {:.4g} s, {}",

@@ -16,6 +16,13 @@
 
 namespace mhbs::integrate {
 
+/// What one integration pass reports to the watchdog and the rebuild trigger.
+template <class S>
+struct step_report {
+    S fastest2;  // largest squared speed
+    S probe;     // 0, or NaN when any position or rotation became non-finite
+};
+
 template <class Damping>
 struct leapfrog {
     using damping = Damping;
@@ -29,9 +36,9 @@ struct leapfrog {
         }
     };
 
-    /// Advances particles [begin, end); returns the largest squared speed (for the watchdog).
+    /// Advances particles [begin, end); reports the largest squared speed and a NaN probe.
     template <class S>
-    static S step(const parameters& prm, particle_store<S>& p, S dt, std::size_t begin, std::size_t end) noexcept {
+    static step_report<S> step(const parameters& prm, particle_store<S>& p, S dt, std::size_t begin, std::size_t end) noexcept {
         const S gx = S(prm.gravity_x), gy = S(prm.gravity_y);
         S* __restrict x = p.x.data();
         S* __restrict y = p.y.data();
@@ -44,8 +51,8 @@ struct leapfrog {
         const S* __restrict tq = p.torque.data();
         const S* __restrict im = p.inv_m.data();
         const S* __restrict ii = p.inv_inertia.data();
-        S fastest = 0;
-MHBS_OMP(omp simd reduction(max : fastest))
+        S fastest = 0, probe = 0;
+MHBS_OMP(omp simd reduction(max : fastest) reduction(+ : probe))
         for (std::size_t k = begin; k < end; ++k) {
             const S m = im[k] > S(0) ? S(1) / im[k] : S(0);  // 1/m = 0 pins a disc
             const S ax = Damping::apply(prm.damping, fx[k] + m * gx, vx[k]) * im[k];
@@ -58,8 +65,9 @@ MHBS_OMP(omp simd reduction(max : fastest))
             y[k] += vy[k] * dt;
             rot[k] += w[k] * dt;
             fastest = std::max(fastest, vx[k] * vx[k] + vy[k] * vy[k]);
+            probe += (x[k] + y[k] + rot[k]) * S(0);  // 0 unless a NaN or infinity appeared
         }
-        return fastest;
+        return {fastest, probe};
     }
 };
 
