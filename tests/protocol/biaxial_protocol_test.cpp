@@ -171,3 +171,18 @@ TEST_CASE("a shorter run writes the same first rows of history.csv, bit for bit"
     for (const auto& line : full) REQUIRE(fields(line) == fields(full.front()));
     CHECK(fs::exists(work_dir() / "full" / "summary.json"));
 }
+
+TEST_CASE("rigid servo side walls: both platens and both walls reach sigma_3", "[protocol][consolidation]") {
+    // Frictionless rigid walls carry no vertical load, so at rest the two platens must agree; the
+    // side walls are stress-controlled bodies, so their loads must equal sigma_3 H.
+    auto s = short_test(274, 10e6, true, 0.01);
+    s.sides = mhbs::protocol::side_choice::rigid_walls;
+    const auto r = mhbs::protocol::rigid_biaxial_test(s).run();
+    INFO("top " << r.consolidation_error_top << ", bottom " << r.consolidation_error_bottom);
+    CHECK(r.consolidation_error < 0.005);
+    CHECK(r.consolidation_error_top < 0.005);
+    CHECK(r.consolidation_error_bottom < 0.005);
+    CHECK(std::abs(r.history.front().sigma_3 - 1e6) / 1e6 < 0.005);
+    CHECK(r.bonds_initial > 300);
+    CHECK(r.peak_q > 1e6);
+}

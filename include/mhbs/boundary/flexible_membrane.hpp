@@ -21,7 +21,10 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "mhbs/boundary/domain.hpp"
 #include "mhbs/boundary/rigid_walls.hpp"
@@ -114,6 +117,17 @@ public:
     [[nodiscard]] double bottom_load() const noexcept { return -(platens_.walls[0].load_y + end_load_[0]); }
     [[nodiscard]] const std::array<chain, 2>& chains() const noexcept { return chains_; }
     [[nodiscard]] const rigid_walls& platens() const noexcept { return platens_; }
+
+    /// The side of the specimen as drawn: the chain's disc centres, bottom to top.
+    [[nodiscard]] std::vector<std::array<double, 2>> side_outline(int side) const {
+        std::vector<std::array<double, 2>> line;
+        for (std::size_t k = 0; k < chains_[side].x.size(); ++k) line.push_back({chains_[side].x[k], chains_[side].y[k]});
+        return line;
+    }
+    [[nodiscard]] std::string describe() const {
+        return fmt::format("flexible membranes of {} chain discs a side at {:.4g} kPa", chains_[0].x.size(),
+                           s_.confining / 1e3);
+    }
 
     /// Specimen area: the polygon through the chains' inner edges, closed along the platens.
     [[nodiscard]] double specimen_area() const noexcept {

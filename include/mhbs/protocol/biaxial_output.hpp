@@ -23,44 +23,6 @@
 
 namespace mhbs::protocol {
 
-/// Disc state at one named state, enough to draw it or to analyse it later.
-struct specimen_snapshot {
-    char state = 'O';
-    double eps_a = 0;
-    std::vector<double> x, y, r, rotation;
-    std::vector<std::array<double, 2>> left_chain, right_chain;
-    double bottom = 0, top = 0;
-    std::vector<std::array<double, 3>> broken_bonds;  // midpoint x, y and failure mode 1-4
-    std::vector<std::array<double, 5>> forces;        // x_i, y_i, x_j, y_j, normal force (compression > 0)
-    std::int64_t bonds_intact = 0;
-};
-
-inline specimen_snapshot take_snapshot(char state, const biaxial_simulation& sim, double eps_a) {
-    specimen_snapshot s;
-    s.state = state;
-    s.eps_a = eps_a;
-    const auto& p = sim.particles();
-    for (std::size_t k = 0; k < p.size(); ++k) {
-        s.x.push_back(p.x[k]);
-        s.y.push_back(p.y[k]);
-        s.r.push_back(p.r[k]);
-        s.rotation.push_back(p.rotation[k]);
-    }
-    const auto& b = sim.boundary();
-    for (int side = 0; side < 2; ++side)
-        for (std::size_t k = 0; k < b.chains()[side].x.size(); ++k)
-            (side == 0 ? s.left_chain : s.right_chain).push_back({b.chains()[side].x[k], b.chains()[side].y[k]});
-    s.bottom = b.bottom();
-    s.top = b.top();
-    for (const auto& e : sim.bonds().events)
-        s.broken_bonds.push_back({0.5 * (p.x[e.i] + p.x[e.j]), 0.5 * (p.y[e.i] + p.y[e.j]), double(int(e.mode))});
-    const auto& c = sim.contacts();
-    for (std::size_t k = 0; k < c.size(); ++k)
-        if (c.fn[k] != 0.0) s.forces.push_back({p.x[c.i[k]], p.y[c.i[k]], p.x[c.j[k]], p.y[c.j[k]], c.fn[k]});
-    s.bonds_intact = std::int64_t(sim.intact_bonds());
-    return s;
-}
-
 class biaxial_output {
 public:
     using picture_writer = std::function<void(const specimen_snapshot&, const std::string& directory)>;
@@ -95,16 +57,12 @@ public:
             timing_->row({double(m.step), m.eps_a, m.wall_seconds});
             if (terminal.sample) terminal.sample(m, res);
         };
-        o.snapshot = [this](char state, const biaxial_simulation& sim, const biaxial_result& res) {
-            // Named states are pushed before their snapshot; the peak is the latest sample.
-            const double eps = state == 'B'   ? res.history.back().eps_a
-                               : state == 'O' ? 0.0
-                                              : res.states.back().eps_a;
-            if (state == 'B') {
-                peak_ = take_snapshot('B', sim, eps);  // kept until the peak is known
+        o.snapshot = [this](const specimen_snapshot& s, const biaxial_result&) {
+            if (s.state == 'B') {
+                peak_ = s;  // kept until the peak is known
                 return;
             }
-            write_snapshot(take_snapshot(state, sim, eps));
+            write_snapshot(s);
         };
         return o;
     }
@@ -125,6 +83,7 @@ public:
             .number("rho_star", s.rho_star)
             .string("phase", to_string(s.phase))
             .boolean("bonds", s.bonds)
+            .string("side_boundary", to_string(s.sides))
             .number("strain_rate", s.strain_rate)
             .number("max_strain", s.max_strain)
             .number("density_scaling", s.time_step.density_scaling)

@@ -18,6 +18,11 @@ enum class phase_choice { paper, signed_ };
 
 inline const char* to_string(phase_choice p) noexcept { return p == phase_choice::paper ? "paper" : "signed"; }
 
+/// Which side boundary the test runs with (a compile-time policy: biaxial_test or rigid_biaxial_test).
+enum class side_choice { membrane, rigid_walls };
+
+inline const char* to_string(side_choice s) noexcept { return s == side_choice::membrane ? "membrane" : "rigid_walls"; }
+
 struct biaxial_settings {
     specimen::generation_settings specimen = specimen::generation_settings::for_particles(1500);
     std::string packing_file;  // when set, the specimen is read from this file instead of generated
@@ -28,6 +33,7 @@ struct biaxial_settings {
     double rho_star = 0.9;          // rho_MH / rho_water
     phase_choice phase = phase_choice::paper;
     bool bonds = true;
+    side_choice sides = side_choice::membrane;  // recorded in summary.json; picks the test type
 
     double strain_rate = 1.0;      // axial strain rate during shear (1/s); the source used 8.33e-4
     double max_strain = 0.15;      // end of shear (axial strain)

@@ -18,6 +18,7 @@
 #include <functional>
 #include <numbers>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <fmt/format.h>
@@ -27,6 +28,7 @@
 #include "mhbs/hydrate/saturation.hpp"
 #include "mhbs/io/packing_file.hpp"
 #include "mhbs/protocol/biaxial_settings.hpp"
+#include "mhbs/protocol/specimen_snapshot.hpp"
 #include "mhbs/scene/mh_biaxial.hpp"
 #include "mhbs/specimen/layered_compaction.hpp"
 
@@ -71,13 +73,12 @@ struct biaxial_result {
     double bond_stiffness_min = 0, bond_stiffness_max = 0;
 };
 
-using biaxial_simulation = mh_biaxial<double>;
 
 /// What the runner tells an observer. Every member is optional.
 struct biaxial_observer {
     std::function<void(const std::string& stage, const std::string& message)> log;
     std::function<void(const biaxial_sample&, const biaxial_result&)> sample;
-    std::function<void(char state, const biaxial_simulation&, const biaxial_result&)> snapshot;
+    std::function<void(const specimen_snapshot&, const biaxial_result&)> snapshot;
     std::function<void(const std::string& stage, double fraction, const biaxial_sample&, double steps_per_second,
                        double seconds_left)>
         progress;
@@ -96,9 +97,15 @@ inline mh_properties hydrate_for(const biaxial_settings& s) {
 
 }  // namespace detail
 
-class biaxial_test {
+/// The protocol on one simulation type: `biaxial_test` (membranes) or `rigid_biaxial_test`.
+template <class Simulation>
+class basic_biaxial_test {
 public:
-    explicit biaxial_test(biaxial_settings s) : s_(std::move(s)) {
+    using biaxial_simulation = Simulation;
+    using boundary_type = typename Simulation::boundary_type;
+    static constexpr bool membranes = std::is_same_v<boundary_type, boundary::flexible_membrane>;
+
+    explicit basic_biaxial_test(biaxial_settings s) : s_(std::move(s)) {
         s_.validate();
         hydrate_ = detail::hydrate_for(s_);  // validates T, sigma_w, rho* and may warn (paper policy)
         if (s_.bonds) contact::hydrate_bond::parameters::from(hydrate_, s_.l_cr, s_.beta_b, s_.l_min, s_.mu_b);
@@ -145,15 +152,8 @@ public:
         const double d50 = diameters[diameters.size() / 2];
         d50_ = d50;
 
-        // (2) membranes replace the side walls
-        boundary::membrane_settings ms;
-        ms.confining = s_.confining;
-        ms.disc_radius = r_min;
-        ms.spring_stiffness = s_.membrane_spring;
-        ms.contact_stiffness = s_.particle.kn;
-        ms.density = s_.specimen.density;
-        ms.density_scaling = s_.time_step.density_scaling;
-        biaxial_simulation::settings ss;
+        // (2) membranes (or servo-controlled rigid walls) replace the side walls
+        typename biaxial_simulation::settings ss;
         ss.contact.particle = s_.particle;
         ss.contact.rolling.beta = s_.rolling_beta;
         ss.contact.bond = s_.bonds ? contact::hydrate_bond::parameters::from(hydrate_, s_.l_cr, s_.beta_b, s_.l_min, s_.mu_b)
@@ -161,10 +161,9 @@ public:
         ss.density = s_.specimen.density;
         ss.time_step = s_.time_step;
         ss.threads = s_.threads;
-        biaxial_simulation sim(ss, boundary::flexible_membrane(ms, discs.box_x0, discs.box_y0, discs.box_x1, discs.box_y1),
-                               discs);
-        log("membrane", fmt::format("{} chain discs a side, dt = {:.4g} s ({})", sim.boundary().chains()[0].x.size(),
-                                    sim.dt(), sim.critical().describe()));
+        biaxial_simulation sim(ss, make_boundary(discs, r_min), discs);
+        log("boundary", fmt::format("{}, dt = {:.4g} s ({})", sim.boundary().describe(), sim.dt(),
+                                    sim.critical().describe()));
 
         // (3) consolidation
         consolidate(sim, res, obs, log);
@@ -201,6 +200,31 @@ public:
     }
 
 private:
+    boundary_type make_boundary(const packing& discs, double r_min) const {
+        if constexpr (membranes) {
+            boundary::membrane_settings ms;
+            ms.confining = s_.confining;
+            ms.disc_radius = r_min;
+            ms.spring_stiffness = s_.membrane_spring;
+            ms.contact_stiffness = s_.particle.kn;
+            ms.density = s_.specimen.density;
+            ms.density_scaling = s_.time_step.density_scaling;
+            return boundary::flexible_membrane(ms, discs.box_x0, discs.box_y0, discs.box_x1, discs.box_y1);
+        } else {
+            boundary::servo_wall_settings ws;
+            ws.confining = s_.confining;
+            return boundary_type(ws, discs.box_x0, discs.box_y0, discs.box_x1, discs.box_y1);
+        }
+    }
+
+    /// Hands the observer a snapshot; named states are pushed to res.states before.
+    static void snapshot(char state, const biaxial_simulation& sim, const biaxial_result& res,
+                         const biaxial_observer& obs) {
+        if (!obs.snapshot) return;
+        const double eps = state == 'B' ? res.history.back().eps_a : (state == 'O' ? 0.0 : res.states.back().eps_a);
+        obs.snapshot(take_snapshot(state, sim, eps), res);
+    }
+
     biaxial_settings s_;
     mh_properties hydrate_{};
     double d50_ = 7.5e-3;
@@ -332,13 +356,13 @@ private:
             sim.step();
             // O is drawn after the first step of shear (the platen has barely moved): forming bonds
             // rebuilt the contact list, whose force columns are filled again only by a step.
-            if (sim.step_count() == step0 + 1 && obs.snapshot) obs.snapshot('O', sim, res);
+            if (sim.step_count() == step0 + 1) snapshot('O', sim, res, obs);
             const double eps_now = (h0 - sim.boundary().height()) / h0;
             while (next_fixed < fixed.size() && eps_now >= fixed[next_fixed].second &&
                    fixed[next_fixed].second <= s_.max_strain + 1e-12) {
                 const biaxial_sample m = measure(sim, h0, a0);
                 res.states.push_back({fixed[next_fixed].first, m.eps_a, m.q});
-                if (obs.snapshot) obs.snapshot(fixed[next_fixed].first, sim, res);
+                snapshot(fixed[next_fixed].first, sim, res, obs);
                 ++next_fixed;
             }
             if (eps_now + 1e-12 < next_sample) continue;
@@ -363,12 +387,12 @@ private:
             if (!yielded && yield_now) {
                 yielded = true;
                 res.states.push_back({'A', m.eps_a, m.q});
-                if (obs.snapshot) obs.snapshot('A', sim, res);
+                snapshot('A', sim, res, obs);
             }
             if (m.q > res.peak_q) {
                 res.peak_q = m.q;
                 res.eps_a_at_peak = m.eps_a;
-                if (obs.snapshot) obs.snapshot('B', sim, res);  // the observer keeps the latest peak
+                snapshot('B', sim, res, obs);  // the observer keeps the latest peak
             }
             const double now = detail::clock_seconds();
             if (obs.progress && now - last_report > 1.0) {
@@ -393,5 +417,8 @@ private:
         res.residual_q = count ? sum / count : 0.0;
     }
 };
+
+using biaxial_test = basic_biaxial_test<mh_biaxial<double>>;
+using rigid_biaxial_test = basic_biaxial_test<mh_biaxial_rigid<double>>;
 
 }  // namespace mhbs::protocol

@@ -1,0 +1,49 @@
+// The state of a biaxial specimen at one named state (O A B C D E): plain data that pictures,
+// files and analyses read without knowing the simulation type.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace mhbs::protocol {
+
+/// Disc state at one named state, enough to draw it or to analyse it later.
+struct specimen_snapshot {
+    char state = 'O';
+    double eps_a = 0;
+    std::vector<double> x, y, r, rotation;
+    std::vector<std::array<double, 2>> left_chain, right_chain;
+    double bottom = 0, top = 0;
+    std::vector<std::array<double, 3>> broken_bonds;  // midpoint x, y and failure mode 1-4
+    std::vector<std::array<double, 5>> forces;        // x_i, y_i, x_j, y_j, normal force (compression > 0)
+    std::int64_t bonds_intact = 0;
+};
+
+template <class Simulation>
+specimen_snapshot take_snapshot(char state, const Simulation& sim, double eps_a) {
+    specimen_snapshot s;
+    s.state = state;
+    s.eps_a = eps_a;
+    const auto& p = sim.particles();
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        s.x.push_back(p.x[k]);
+        s.y.push_back(p.y[k]);
+        s.r.push_back(p.r[k]);
+        s.rotation.push_back(p.rotation[k]);
+    }
+    const auto& b = sim.boundary();
+    s.left_chain = b.side_outline(0);
+    s.right_chain = b.side_outline(1);
+    s.bottom = b.bottom();
+    s.top = b.top();
+    for (const auto& e : sim.bonds().events)
+        s.broken_bonds.push_back({0.5 * (p.x[e.i] + p.x[e.j]), 0.5 * (p.y[e.i] + p.y[e.j]), double(int(e.mode))});
+    const auto& c = sim.contacts();
+    for (std::size_t k = 0; k < c.size(); ++k)
+        if (c.fn[k] != 0.0) s.forces.push_back({p.x[c.i[k]], p.y[c.i[k]], p.x[c.j[k]], p.y[c.j[k]], c.fn[k]});
+    s.bonds_intact = std::int64_t(sim.intact_bonds());
+    return s;
+}
+
+}  // namespace mhbs::protocol
