@@ -5,6 +5,7 @@
 #include <exception>
 #include <filesystem>
 #include <string>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -22,7 +23,8 @@ arguments make_arguments() {
     return arguments(
         "biaxial",
         "Biaxial test of a methane-hydrate-bonded DEM specimen (mhbs). Defaults: 1,500 discs (about 205 x 410 mm),\n"
-        "274 K, 10 MPa water pressure, 1 MPa confining, strain rate 1 1/s (inertial number ~4e-4, quasi-static),\n"
+        "274 K, 10 MPa water pressure, 1 MPa confining, strain rate 0.25 1/s (docs/speed-accuracy.md: the bonded peak\n"
+        "is within about 20 % of slower runs; 1 1/s overestimates it by ~90 %),\n"
         "sheared to 15 % axial strain.",
         {
             {"temperature", "K", "temperature T (200-330 K; default 274)", false},
@@ -30,14 +32,17 @@ arguments make_arguments() {
             {"confining", "Pa", "effective confining pressure sigma_3 (default 1e6)", false},
             {"particles", "N", "number of discs; sets the specimen size at aspect 1:2 (default 1500)", false},
             {"void-ratio", "e", "target planar void ratio (0.19-1; default 0.27)", false},
-            {"strain-rate", "1/s", "axial strain rate of the shear stage (default 1; the source used 8.33e-4)", false},
+            {"strain-rate", "1/s", "axial strain rate of the shear stage (default 0.25; the source used 8.33e-4)", false},
             {"max-strain", "eps", "axial strain at which shearing stops (default 0.15)", false},
             {"sample-strain", "eps", "axial strain between history rows (default 1e-4)", false},
             {"dt", "s|auto", "time step: a fixed value (refused above the stability bound) or auto (default)", false},
             {"dt-safety", "f", "automatic time step as this fraction of dt_crit (default 0.8)", false},
             {"density-scaling", "F", "multiply masses and inertias by F (quasi-static runs; default 1)", false},
+            {"preset", "fast|reference|paper",
+             "defaults of --particles, --strain-rate, --dt-safety and --density-scaling (given options win)", false},
             {"seed", "n", "random seed of specimen generation (default 1)", false},
             {"no-bonds", "", "the same specimen, unbonded", true},
+            {"side-walls", "membrane|rigid", "side boundary: flexible membranes (default) or rigid walls held at sigma_3", false},
             {"phase", "paper|signed", "phase-distance policy of the hydrate properties (default paper)", false},
             {"packing", "FILE", "read the specimen from a packing file instead of generating it", false},
             {"out", "DIR", "results folder (default out/biaxial)", false},
@@ -46,9 +51,25 @@ arguments make_arguments() {
         });
 }
 
+// Defaults that --preset changes (docs/speed-accuracy.md gives the measured error and cost of each).
+struct preset {
+    long long particles = 1500;
+    double strain_rate = 0.25, dt_safety = 0.8, density_scaling = 1.0;
+};
+
+preset preset_from(const arguments& a) {
+    const std::string name = a.text("preset", "");
+    if (name.empty()) return {};
+    if (name == "fast") return {400, 0.5, 0.95, 1.0};
+    if (name == "reference") return {1500, 0.25, 0.5, 1.0};
+    if (name == "paper") return {24000, 8.33e-4, 0.8, 300.0};  // dt ~1e-5 s after bonding: F = (1e-5 / 5.8e-7)^2
+    throw usage_error(fmt::format("--preset must be 'fast', 'reference' or 'paper', got '{}'", name));
+}
+
 mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
     mhbs::protocol::biaxial_settings s;
-    const auto particles = a.integer("particles", 1500);
+    const preset p = preset_from(a);
+    const auto particles = a.integer("particles", p.particles);
     if (particles < 50 || particles > 1000000)
         throw mhbs::invalid_parameter("--particles", double(particles), "[50, 1000000]");
     s.specimen = mhbs::specimen::generation_settings::for_particles(std::size_t(particles), a.number("void-ratio", 0.27));
@@ -56,10 +77,14 @@ mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
     s.temperature = a.number("temperature", 274.0);
     s.water_pressure = a.number("water-pressure", 10.0e6);
     s.confining = a.number("confining", 1.0e6);
-    s.strain_rate = a.number("strain-rate", 1.0);
+    s.strain_rate = a.number("strain-rate", p.strain_rate);
     s.max_strain = a.number("max-strain", 0.15);
     s.sample_strain = a.number("sample-strain", 1.0e-4);
     s.bonds = !a.has("no-bonds");
+    const std::string sides = a.text("side-walls", "membrane");
+    if (sides == "membrane") s.sides = mhbs::protocol::side_choice::membrane;
+    else if (sides == "rigid") s.sides = mhbs::protocol::side_choice::rigid_walls;
+    else throw usage_error(fmt::format("--side-walls must be 'membrane' or 'rigid', got '{}'", sides));
     const std::string phase = a.text("phase", "paper");
     if (phase == "paper") s.phase = mhbs::protocol::phase_choice::paper;
     else if (phase == "signed") s.phase = mhbs::protocol::phase_choice::signed_;
@@ -69,8 +94,8 @@ mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
         s.time_step.mode = mhbs::time_step_mode::fixed;
         s.time_step.dt = a.number("dt", 0.0);
     }
-    s.time_step.safety = a.number("dt-safety", 0.8);
-    s.time_step.density_scaling = a.number("density-scaling", 1.0);
+    s.time_step.safety = a.number("dt-safety", p.dt_safety);
+    s.time_step.density_scaling = a.number("density-scaling", p.density_scaling);
     s.packing_file = a.text("packing", "");
     s.threads = int(a.integer("threads", 0));
     s.specimen.threads = s.threads;
@@ -101,7 +126,11 @@ int main(int argc, char** argv) {
     }
     const bool quiet = args.has("quiet");
     try {
-        mhbs::protocol::biaxial_test test(settings);  // checks the hydrate state before any work
+        // Constructing the test checks the hydrate state before any work or file.
+        using any_test = std::variant<mhbs::protocol::biaxial_test, mhbs::protocol::rigid_biaxial_test>;
+        any_test test = settings.sides == mhbs::protocol::side_choice::membrane
+                            ? any_test(std::in_place_index<0>, settings)
+                            : any_test(std::in_place_index<1>, settings);
         mhbs::protocol::biaxial_output output(out, settings);
         mhbs::protocol::attach_pictures(output);
         mhbs::protocol::biaxial_observer terminal;
@@ -122,7 +151,7 @@ int main(int argc, char** argv) {
                                m.step, m.sigma_1 / 1e3, m.unbalanced_ratio, steps_per_second);
             };
         }
-        const auto res = test.run(output.observer(terminal));
+        const auto res = std::visit([&](auto& t) { return t.run(output.observer(terminal)); }, test);
         output.finish(res);
         fmt::print("peak q {:.1f} kPa at eps_a {:.2f} %, residual q {:.1f} kPa, bonds {} initial / {} broken "
                    "(tension {}, compression {}, shear-tension {}, shear-compression {}), {} steps in {:.1f} s "

@@ -35,7 +35,8 @@ struct biaxial_settings {
     bool bonds = true;
     side_choice sides = side_choice::membrane;  // recorded in summary.json; picks the test type
 
-    double strain_rate = 1.0;      // axial strain rate during shear (1/s); the source used 8.33e-4
+    double strain_rate = 0.25;     // axial strain rate during shear (1/s); the source used 8.33e-4.
+                                   // 1 1/s raised the bonded peak by ~90 % (docs/speed-accuracy.md)
     double max_strain = 0.15;      // end of shear (axial strain)
     double sample_strain = 1.0e-4; // one history row per this much axial strain (resolves a peak at 0.02 %)
     double ramp_strain = 5.0e-4;   // the platen reaches full speed after this much axial strain

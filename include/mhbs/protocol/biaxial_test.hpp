@@ -187,10 +187,13 @@ public:
         res.inertial_number = s_.strain_rate * d50 * std::sqrt(rho / s_.confining);
         const double m50 = rho * std::numbers::pi * d50 * d50 / 4;
         res.inertial_number_source = s_.strain_rate * std::sqrt(m50 / s_.confining);
-        log("shear", fmt::format("strain rate {:.4g} 1/s, inertial number {:.3g} ({}), to {:.1f} % axial strain",
-                                 s_.strain_rate, res.inertial_number,
-                                 res.inertial_number < 1e-3 ? "quasi-static" : "NOT quasi-static (I >= 1e-3)",
+        log("shear", fmt::format("strain rate {:.4g} 1/s (platen {:.3g} m/s), inertial number {:.3g}{}, to {:.1f} % axial "
+                                 "strain",
+                                 s_.strain_rate, s_.strain_rate * h0, res.inertial_number,
+                                 res.inertial_number < 1e-3 ? "" : " (>= 1e-3: not quasi-static)",
                                  100 * s_.max_strain));
+        // I < 1e-3 is necessary, not sufficient, for bonded specimens: their peak depends on the
+        // platen speed well below it (docs/speed-accuracy.md).
         shear(sim, res, obs, h0, a0, t_start);
         res.steps = sim.step_count();
         res.dt = sim.dt();
