@@ -27,6 +27,7 @@
 #include <fmt/format.h>
 
 #include "mhbs/boundary/domain.hpp"
+#include "mhbs/boundary/non_periodic.hpp"
 #include "mhbs/boundary/rigid_walls.hpp"
 #include "mhbs/core/error.hpp"
 #include "mhbs/core/particle_store.hpp"
@@ -56,9 +57,8 @@ struct membrane_settings {
     }
 };
 
-class flexible_membrane {
+class flexible_membrane : public non_periodic {
 public:
-    static constexpr bool periodic_x = false, periodic_y = false;
 
     struct chain {
         std::vector<double> x, y, vx, vy, fx, fy;
@@ -179,14 +179,6 @@ public:
     }
 
     // --- the Boundary concept ----------------------------------------------------------------
-
-    template <class S>
-    void minimum_image(S&, S&) const noexcept {}
-
-    template <class S>
-    domain search_domain(const particle_store<S>& p) const noexcept {
-        return bounding_domain(p);
-    }
 
     template <class S>
     void rebuild(const particle_store<S>& p, double margin) {

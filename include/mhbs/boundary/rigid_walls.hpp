@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "mhbs/boundary/domain.hpp"
+#include "mhbs/boundary/non_periodic.hpp"
 #include "mhbs/core/error.hpp"
 #include "mhbs/core/particle_store.hpp"
 
@@ -56,9 +57,8 @@ inline bool segments_cross(const wall& a, const wall& b) noexcept {
 
 }  // namespace detail
 
-class rigid_walls {
+class rigid_walls : public non_periodic {
 public:
-    static constexpr bool periodic_x = false, periodic_y = false;
 
     std::vector<wall> walls;
 
@@ -83,14 +83,6 @@ public:
                 if (detail::segments_cross(w, walls[b]))
                     throw invalid_parameter(name, fmt::format("crosses wall[{}]; walls may meet only at end points", b));
         }
-    }
-
-    template <class S>
-    void minimum_image(S&, S&) const noexcept {}
-
-    template <class S>
-    domain search_domain(const particle_store<S>& p) const noexcept {
-        return bounding_domain(p);
     }
 
     /// Near-wall list: discs within margin of a wall.

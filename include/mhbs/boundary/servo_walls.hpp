@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include "mhbs/boundary/domain.hpp"
+#include "mhbs/boundary/non_periodic.hpp"
 #include "mhbs/boundary/rigid_walls.hpp"
 #include "mhbs/core/error.hpp"
 #include "mhbs/core/particle_store.hpp"
@@ -36,9 +37,8 @@ struct servo_wall_settings {
     }
 };
 
-class servo_walls {
+class servo_walls : public non_periodic {
 public:
-    static constexpr bool periodic_x = false, periodic_y = false;
 
     servo_walls() = default;
     servo_walls(const servo_wall_settings& s, double x0, double y0, double x1, double y1)
@@ -84,14 +84,6 @@ public:
     }
 
     // --- the Boundary concept --------------------------------------------------------------------
-
-    template <class S>
-    void minimum_image(S&, S&) const noexcept {}
-
-    template <class S>
-    domain search_domain(const particle_store<S>& p) const noexcept {
-        return bounding_domain(p);
-    }
 
     template <class S>
     void rebuild(const particle_store<S>& p, double margin) {
