@@ -1,4 +1,6 @@
 // Picture layer: world-to-pixel transform, 1-2-5 ticks, mosaic ids, SVG output and atomic save.
+#include <unistd.h>  // getpid: one scratch folder per test process (ctest runs them side by side)
+
 #include <catch2/catch.hpp>
 
 #include <cstdint>
@@ -38,7 +40,7 @@ std::string trimmed(std::string s) {
 // A scratch directory per test, removed afterwards.
 struct scratch_dir {
     fs::path path;
-    explicit scratch_dir(const std::string& name) : path(fs::temp_directory_path() / ("mhbs_picture_test_" + name)) {
+    explicit scratch_dir(const std::string& name) : path(fs::temp_directory_path() / ("mhbs_picture_test_" + name + "_" + std::to_string(::getpid()))) {
         fs::remove_all(path);
         fs::create_directories(path);
     }

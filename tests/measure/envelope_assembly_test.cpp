@@ -1,5 +1,7 @@
 // Strength envelope assembly (strength_envelope.hpp) from summary numbers, without running biaxial:
 // synthetic failure states of known c and phi, the JSON written, and a fit that cannot be made.
+#include <unistd.h>  // getpid: one scratch folder per test process (ctest runs them side by side)
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -41,7 +43,7 @@ TEST_CASE("peak and residual envelopes of synthetic tests are recovered and writ
     CHECK(m::json_number(t, "r2_residual").value() == Approx(1));
     CHECK(m::json_numbers(t, "points.sigma_3") == std::vector<double>{0.5e6, 1e6, 2e6});
 
-    const auto svg = (std::filesystem::temp_directory_path() / "mhbs_envelope_test.svg").string();
+    const auto svg = (std::filesystem::temp_directory_path() / ("mhbs_envelope_test_" + std::to_string(::getpid()) + ".svg")).string();
     m::write_envelope_chart_svg(e, svg, "test");
     CHECK(std::filesystem::file_size(svg) > 1000);
 }

@@ -1,6 +1,8 @@
 // Fields on a grid of circles: a hydrostatic lattice gives uniform fields; a lattice sheared along
 // an inclined slip line gives a shear-strain band the detector finds at the right angle; CSV and
 // pictures are written (kept in $MHBS_KEEP_PICTURES when that is set, to look at them).
+#include <unistd.h>  // getpid: one scratch folder per test process (ctest runs them side by side)
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -29,7 +31,7 @@ struct picture_dir {
     picture_dir() {
         const char* k = std::getenv("MHBS_KEEP_PICTURES");
         keep = k && *k;
-        path = keep ? fs::path(k) : fs::temp_directory_path() / "mhbs_measure_field_test";
+        path = keep ? fs::path(k) : fs::temp_directory_path() / ("mhbs_measure_field_test_" + std::to_string(::getpid()));
         fs::create_directories(path);
     }
     ~picture_dir() {

@@ -1,6 +1,8 @@
 // Reading a biaxial result folder (result_folder.hpp) and the localization fields built from saved
 // states (localization.hpp): JSON lookup, CSV files, geometric contacts, the specimen outline, and
 // fields of known motions (rigid translation, uniform spin).
+#include <unistd.h>  // getpid: one scratch folder per test process (ctest runs them side by side)
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -32,7 +34,7 @@ m::disc_state lattice(int n, double r) {
 }
 
 std::string temp_dir(const std::string& name) {
-    const auto d = std::filesystem::temp_directory_path() / ("mhbs_" + name);
+    const auto d = std::filesystem::temp_directory_path() / ("mhbs_" + name + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(d);
     std::filesystem::create_directories(d);
     return d.string();
