@@ -42,6 +42,8 @@ arguments make_arguments() {
              "defaults of --particles, --strain-rate, --dt-safety and --density-scaling (given options win)", false},
             {"seed", "n", "random seed of specimen generation (default 1)", false},
             {"no-bonds", "", "the same specimen, unbonded", true},
+            {"lcr", "m", "critical bonding distance l_cr (0.6e-3 to 1.5e-3 m; default 6e-4)", false},
+            {"lmin", "m", "smallest bond thickness l_min (0 < l_min <= l_cr; default 0.1 l_cr)", false},
             {"side-walls", "membrane|rigid", "side boundary: flexible membranes (default) or rigid walls held at sigma_3", false},
             {"phase", "paper|signed", "phase-distance policy of the hydrate properties (default paper)", false},
             {"packing", "FILE", "read the specimen from a packing file instead of generating it", false},
@@ -81,6 +83,8 @@ mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
     s.max_strain = a.number("max-strain", 0.15);
     s.sample_strain = a.number("sample-strain", 1.0e-4);
     s.bonds = !a.has("no-bonds");
+    s.l_cr = a.number("lcr", 6.0e-4);
+    s.l_min = a.number("lmin", 0.1 * s.l_cr);
     const std::string sides = a.text("side-walls", "membrane");
     if (sides == "membrane") s.sides = mhbs::protocol::side_choice::membrane;
     else if (sides == "rigid") s.sides = mhbs::protocol::side_choice::rigid_walls;
