@@ -44,6 +44,16 @@ struct field_set {
         for (auto* v : columns()) v->assign(g.size(), no_data);
     }
 
+    /// Stores the stress tensor (symmetrised shear) and its principal values at circle k.
+    void set_stress(std::size_t k, const average_stress_result& s) {
+        sigma_xx[k] = s.sigma.xx;
+        sigma_yy[k] = s.sigma.yy;
+        sigma_xy[k] = 0.5 * (s.sigma.xy + s.sigma.yx);
+        sigma_1[k] = s.principal.sigma_1;
+        sigma_3[k] = s.principal.sigma_3;
+        angle_deg[k] = s.principal.angle_deg;
+    }
+
     /// One quantity as a scalar field (for pictures and band detection).
     [[nodiscard]] scalar_field field(const std::vector<double>& column) const { return {grid, column}; }
 
@@ -65,13 +75,7 @@ template <class S, ContactRecords C, class Space = open_space>
         const auto z = coordination_number(circle, p, contacts);
         f.discs[k] = double(z.discs);
         f.coordination[k] = z.number;
-        const auto s = average_stress(circle, p, contacts, space);
-        f.sigma_xx[k] = s.sigma.xx;
-        f.sigma_yy[k] = s.sigma.yy;
-        f.sigma_xy[k] = 0.5 * (s.sigma.xy + s.sigma.yx);
-        f.sigma_1[k] = s.principal.sigma_1;
-        f.sigma_3[k] = s.principal.sigma_3;
-        f.angle_deg[k] = s.principal.angle_deg;
+        f.set_stress(k, average_stress(circle, p, contacts, space));
         const auto a = average_pure_rotation_rate(circle, p, contacts, space);
         f.apr[k] = a.contacts ? a.apr : no_data;
     }

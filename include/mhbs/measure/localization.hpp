@@ -227,13 +227,7 @@ inline void add_normal_force_stress(field_set& f, const disc_state& s, const spe
         if (ends == 0 || !(solid > 0) || inside < 0.5 * circle.area()) continue;
         const auto por = circle_porosity(circle, s.x.data(), s.y.data(), s.r.data(), s.size());
         const double n = std::clamp(1.0 - por.solid_area / inside, 0.0, 1.0);
-        const auto res = detail::finish_stress(sum, solid, n);
-        f.sigma_xx[k] = res.sigma.xx;
-        f.sigma_yy[k] = res.sigma.yy;
-        f.sigma_xy[k] = 0.5 * (res.sigma.xy + res.sigma.yx);
-        f.sigma_1[k] = res.principal.sigma_1;
-        f.sigma_3[k] = res.principal.sigma_3;
-        f.angle_deg[k] = res.principal.angle_deg;
+        f.set_stress(k, detail::finish_stress(sum, solid, n));
     }
 }
 

@@ -108,7 +108,7 @@ public:
     explicit basic_biaxial_test(biaxial_settings s) : s_(std::move(s)) {
         s_.validate();
         hydrate_ = detail::hydrate_for(s_);  // validates T, sigma_w, rho* and may warn (paper policy)
-        if (s_.bonds) contact::hydrate_bond::parameters::from(hydrate_, s_.l_cr, s_.beta_b, s_.l_min, s_.mu_b);
+        if (s_.bonds) bond_ = contact::hydrate_bond::parameters::from(hydrate_, s_.l_cr, s_.beta_b, s_.l_min, s_.mu_b);
     }
 
     [[nodiscard]] const biaxial_settings& settings() const noexcept { return s_; }
@@ -156,8 +156,7 @@ public:
         typename biaxial_simulation::settings ss;
         ss.contact.particle = s_.particle;
         ss.contact.rolling.beta = s_.rolling_beta;
-        ss.contact.bond = s_.bonds ? contact::hydrate_bond::parameters::from(hydrate_, s_.l_cr, s_.beta_b, s_.l_min, s_.mu_b)
-                                   : contact::hydrate_bond::parameters{};
+        ss.contact.bond = bond_;  // no hydrate (E = 0) when bonds are off: no bond forms
         ss.density = s_.specimen.density;
         ss.time_step = s_.time_step;
         ss.threads = s_.threads;
@@ -230,6 +229,7 @@ private:
 
     biaxial_settings s_;
     mh_properties hydrate_{};
+    contact::hydrate_bond::parameters bond_{};
     double d50_ = 7.5e-3;
 
     static double platen_stress(const biaxial_simulation& sim, bool top) {
