@@ -112,11 +112,13 @@ TEST_CASE("an unreachable void ratio is refused before any work", "[protocol][sp
 TEST_CASE("consolidation brings platens and membranes to sigma_3", "[protocol][consolidation]") {
     const auto& r = run(274, 10e6, true);
     // The servo holds the mean platen stress; the membranes apply sigma_3 by construction (their
-    // horizontal forces sum to sigma_3 H). Each platen differs from the mean by the membranes'
-    // vertical share (measured about 1-2 %).
+    // horizontal forces sum to sigma_3 H). Each platen's load is divided by its own width (between
+    // the chain ends on it): the membranes' vertical resultant sigma_3 (W_top - W_bottom) then
+    // balances the difference of the two platen loads, so both platens read sigma_3.
+    INFO("top " << r.consolidation_error_top << ", bottom " << r.consolidation_error_bottom);
     CHECK(r.consolidation_error < 0.005);
-    CHECK(r.consolidation_error_top < 0.03);
-    CHECK(r.consolidation_error_bottom < 0.03);
+    CHECK(r.consolidation_error_top < 0.005);
+    CHECK(r.consolidation_error_bottom < 0.005);
     CHECK(r.consolidation_unbalanced < 1e-4);
     CHECK(std::abs(r.history.front().sigma_3 - 1e6) / 1e6 < 0.005);
 }

@@ -153,6 +153,14 @@ public:
     /// Mean specimen width, area / height.
     [[nodiscard]] double mean_width() const noexcept { return specimen_area() / height(); }
 
+    /// Width a platen carries: between the centres of the chain ends riding on it, where the
+    /// confining pressure line meets the platen. Dividing each platen's load by its own width makes
+    /// a trapezoidal specimen read sigma_3 on both platens at isotropic equilibrium (the offset
+    /// membranes' vertical resultant is sigma_3 times the difference of the two widths).
+    [[nodiscard]] double platen_width(bool top_platen) const noexcept {
+        return top_platen ? chains_[1].x.back() - chains_[0].x.back() : chains_[1].x.front() - chains_[0].x.front();
+    }
+
     /// Horizontal force the specimen puts on one side's chain through contacts (N), last step.
     [[nodiscard]] double lateral_load(int side) const noexcept { return lateral_load_[side]; }
 

@@ -74,6 +74,7 @@ public:
     }
     [[nodiscard]] double specimen_area() const noexcept { return (right() - left()) * height(); }
     [[nodiscard]] double mean_width() const noexcept { return right() - left(); }
+    [[nodiscard]] double platen_width(bool) const noexcept { return right() - left(); }
     /// The side of the specimen as drawn: the wall line, bottom to top.
     [[nodiscard]] std::vector<std::array<double, 2>> side_outline(int side) const {
         const double x = side == 0 ? left() : right();

@@ -234,7 +234,7 @@ private:
 
     static double platen_stress(const biaxial_simulation& sim, bool top) {
         const auto& b = sim.boundary();
-        return (top ? b.top_load() : b.bottom_load()) / b.mean_width();
+        return (top ? b.top_load() : b.bottom_load()) / b.platen_width(top);
     }
 
     template <class Log>
