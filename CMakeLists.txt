@@ -57,6 +57,15 @@ target_compile_options(mhbs_own_flags INTERFACE -Wall -Wextra -Wpedantic
 target_compile_options(mhbs_own_flags INTERFACE -fno-math-errno -fno-trapping-math)
 if(MHBS_NATIVE)
   target_compile_options(mhbs_own_flags INTERFACE -march=native)
+  # 256-bit vectors even where AVX-512 exists: the contact loop is made of indexed loads, and on
+  # this machine (AMD EPYC, AVX-512) its 512-bit gathers ran 14 % slower per contact row
+  # (docs/performance.md). Set MHBS_VECTOR_WIDTH to 512 to compare.
+  set(MHBS_VECTOR_WIDTH 256 CACHE STRING "Preferred vector width in bits for our own targets (256 or 512)")
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-mprefer-vector-width=${MHBS_VECTOR_WIDTH} MHBS_HAS_PREFER_VECTOR_WIDTH)
+  if(MHBS_HAS_PREFER_VECTOR_WIDTH)
+    target_compile_options(mhbs_own_flags INTERFACE -mprefer-vector-width=${MHBS_VECTOR_WIDTH})
+  endif()
 endif()
 
 if(MHBS_BUILD_EXAMPLES)

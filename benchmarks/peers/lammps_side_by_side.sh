@@ -7,7 +7,7 @@
 # What it does, in order:
 #   1. installs what is missing (lammps, g++, libfmt-dev, libeigen3-dev) with apt-get;
 #   2. compiles benchmarks/peers/make_packing.cpp and mhbs_driver.cpp with g++ (-O3 -march=native
-#      -fopenmp, the flags of mhbs's own benchmark targets) into $WORK;
+#      -mprefer-vector-width=256 -fopenmp, the flags of mhbs's own benchmark targets) into $WORK;
 #   3. makes the packing once (generate_specimen(for_particles(24000)), seed $SEED, then settled
 #      $SETTLE steps in the frictional scene; see make_packing.cpp) and caches it in
 #      benchmarks/results/ (ignored by git);
@@ -45,7 +45,7 @@ WORK=${WORK:-$ROOT/build-peers}
 RESULTS=$ROOT/benchmarks/results
 MACHINE=${MACHINE:-$( (grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | tr -s ' ' | sed 's/^ //; s/(R)//g; s/(TM)//g; s/ CPU.*//'
                        ) | tr 'A-Z ' 'a-z-' | tr -cd 'a-z0-9-')-$(nproc)core}
-CXXFLAGS=${CXXFLAGS:--O3 -DNDEBUG -march=native -fno-math-errno -fno-trapping-math}
+CXXFLAGS=${CXXFLAGS:--O3 -DNDEBUG -march=native -mprefer-vector-width=256 -fno-math-errno -fno-trapping-math}
 
 need=()
 command -v lmp >/dev/null || need+=(lammps)
@@ -132,18 +132,20 @@ lammps_input rolling >"$WORK/in.rolling"
 # --- runs --------------------------------------------------------------------------------------
 RAW=$RESULTS/$MACHINE.csv
 if [ -z "${SUMMARY_ONLY:-}" ]; then  # SUMMARY_ONLY=1: recompute the summary of an existing $RAW
-echo "repeat,code,scene,threads,discs,steps,seconds,particle_steps_per_s,dt,rebuilds,rows,touching,bonds" >"$RAW"
+echo "repeat,code,scene,threads,discs,steps,seconds,particle_steps_per_s,dt,rebuilds,rows,touching,bonds,cpu_seconds" >"$RAW"
 
 run_lammps() {  # $1 repeat, $2 scene name, $3 input
     local log=$WORK/log.$2.$1
     taskset -c 0 env OMP_NUM_THREADS=1 lmp -in "$3" -log "$log" -screen none -nocite
     [ "$1" = 1 ] && grep -m1 "^LAMMPS total mass" "$log" | sed 's/^/   /'
-    local loop atoms builds
+    local loop atoms builds cpu
     loop=$(grep "^Loop time" "$log" | tail -1)
     atoms=$(echo "$loop" | awk '{print $(NF-1)}')
     builds=$(grep "^Neighbor list builds" "$log" | tail -1 | awk '{print $NF}')
-    echo "$loop" | awk -v r="$1" -v s="$2" -v a="$atoms" -v dt="$DT" -v b="$builds" \
-        '{ t = $4; n = $9; printf "%s,lammps,%s,1,%d,%d,%.4f,%.6g,%s,%s,,,\n", r, s, a, n, t, a * n / t, dt, b }' >>"$RAW"
+    # "NN.N% CPU use": CPU time of the loop = loop time x that share (the second run's line)
+    cpu=$(grep "CPU use" "$log" | tail -1 | awk '{ sub("%", "", $1); print $1 / 100 }')
+    echo "$loop" | awk -v r="$1" -v s="$2" -v a="$atoms" -v dt="$DT" -v b="$builds" -v c="$cpu" \
+        '{ t = $4; n = $9; printf "%s,lammps,%s,1,%d,%d,%.4f,%.6g,%s,%s,,,,%.4f\n", r, s, a, n, t, a * n / t, dt, b, t * c }' >>"$RAW"
     tail -1 "$RAW"
 }
 run_mhbs() {  # $1 repeat, $2 scene, $3 threads, $4 dt
@@ -197,6 +199,14 @@ L_R=$(med lammps granular_rolling_sds 1)
     for s in frictional rolling bonded; do
         awk -v a="$(med mhbs $s 2)" -v b="$(med mhbs $s 1)" -v s=$s 'BEGIN { r = a / b; printf "speedup_%s_2t_vs_1t,%.3f,1.8,%s\n", s, r, (r >= 1.8 ? "yes" : "no") }'
     done
+    # The same 1-thread ratios from CPU time (particle-steps per CPU second): on a shared machine
+    # this leaves out the time either code waited for its core. Wall-time ratios above are the
+    # figures quoted; these say how much of a difference is load.
+    cmed() { awk -F, -v k="$1,$2,1" 'NR > 1 && ($2 "," $3 "," $4) == k && $14 > 0 { print $5 * $6 / $14 }' "$RAW" | sort -g |
+             awk '{ a[NR] = $1 } END { print NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
+    awk -v a="$(cmed mhbs frictional)" -v b="$(cmed lammps gran_hooke_history)" 'BEGIN { printf "cpu_ratio_frictional_1t_vs_gran_hooke_history,%.3f,,\n", a / b }'
+    awk -v a="$(cmed mhbs rolling)" -v b="$(cmed lammps granular_rolling_sds)" 'BEGIN { printf "cpu_ratio_rolling_1t_vs_granular_rolling_sds,%.3f,,\n", a / b }'
+    awk -v a="$(cmed mhbs bonded)" -v b="$(cmed lammps gran_hooke_history)" 'BEGIN { printf "cpu_ratio_bonded_1t_vs_gran_hooke_history,%.3f,,\n", a / b }'
 } >"$SUMMARY"
 echo "== medians of $REPEATS (particle-steps/s) and ratios: $SUMMARY"
 column -s, -t <"$SUMMARY"

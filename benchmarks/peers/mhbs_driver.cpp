@@ -14,6 +14,7 @@
 //
 // Not a Google Benchmark program: the script compiles it directly with g++.
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -41,14 +42,17 @@ int run_scene(const std::string& name, const mhbs::packing& discs, long steps, i
     sim.run(warmup);
     const auto rebuilds0 = sim.rebuild_count();
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t cpu0 = std::clock();
     sim.run(steps);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // CPU time as well: on a shared machine it leaves out the time the run waited for a core.
+    const double cpu_seconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
     std::size_t touching = 0;
     for (std::size_t c = 0; c < sim.contacts().size(); ++c) touching += sim.contacts().fn[c] != 0;
     if constexpr (Scene::contact_law::has_bond) bonds = sim.intact_bonds();
-    fmt::print("mhbs,{},{},{},{},{:.4f},{:.6g},{:.6g},{},{},{},{}\n", name, threads, discs.size(), steps, seconds,
+    fmt::print("mhbs,{},{},{},{},{:.4f},{:.6g},{:.6g},{},{},{},{},{:.4f}\n", name, threads, discs.size(), steps, seconds,
                double(discs.size()) * double(steps) / seconds, sim.dt(), sim.rebuild_count() - rebuilds0,
-               sim.contacts().size(), touching, bonds);
+               sim.contacts().size(), touching, bonds, cpu_seconds);
     return 0;
 }
 

@@ -310,7 +310,6 @@ MHBS_OMP(omp parallel for schedule(static, 1) if (blocks > 1))
         scalar* __restrict m = c.m.data();
         scalar* __restrict fx = c.fx.data();
         scalar* __restrict fy = c.fy.data();
-        scalar* __restrict torque = c.torque.data();
         scalar* const* __restrict hist = h.data();
         const scalar dt = scalar(dt_);
         const auto& box = boundary_;
@@ -328,8 +327,6 @@ MHBS_OMP(omp simd)
             // Force on i: -Fn n + Fs t with t = (-ny, nx).
             fx[k] = -f.fn * kin.nx - f.fs * kin.ny;
             fy[k] = -f.fn * kin.ny + f.fs * kin.nx;
-            torque[2 * k] = f.fs * r[i] + f.m;
-            torque[2 * k + 1] = f.fs * r[j] - f.m;
         }
     }
 
@@ -352,14 +349,18 @@ MHBS_OMP(omp simd)
 MHBS_OMP(omp parallel for schedule(static) if (n >= settings_.parallel_min_items))
         for (std::size_t q = 0; q < n; ++q) {
             scalar fx = 0, fy = 0, t = 0;
+            const scalar rq = p.r[q];
             for (std::uint32_t e = c.offsets[q]; e < c.offsets[q + 1]; ++e) {
-                // Branch-free: disc j receives the opposite force; the entry indexes its moment.
+                // Branch-free: disc j receives the opposite force and moment, the same shear torque.
                 const std::uint32_t entry = c.incidence[e];
                 const std::uint32_t k = entry >> 1;
                 const scalar sign = scalar(1) - scalar(2) * scalar(entry & 1u);
                 fx += sign * c.fx[k];
                 fy += sign * c.fy[k];
-                t += c.torque[entry];
+                if constexpr (contact_law::has_rolling || contact_law::has_bond)
+                    t += c.fs[k] * rq + sign * c.m[k];
+                else
+                    t += c.fs[k] * rq;
             }
             p.fx[q] = fx;
             p.fy[q] = fy;

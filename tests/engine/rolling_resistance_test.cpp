@@ -67,8 +67,9 @@ TEST_CASE("rolling moment: linear at km, capped at Fn beta r / 6, elastic unload
     CHECK(sim.contacts().fn[0] == Approx(fn).epsilon(1e-9));
     // The moment acts on i with the shear torque (zero here), and -M on j.
     CHECK(std::abs(sim.contacts().fs[0]) < 1e-9 * fn);
-    CHECK(sim.contacts().torque_on_i(0) == Approx(sim.contacts().m[0]).epsilon(1e-9));
-    CHECK(sim.contacts().torque_on_j(0) == Approx(-sim.contacts().m[0]).epsilon(1e-9));
+    CHECK(sim.contacts().torque_on_i(0, sim.particles().r[0]) == Approx(sim.contacts().m[0]).epsilon(1e-9));
+    CHECK(sim.contacts().torque_on_j(0, sim.particles().r[1]) == Approx(-sim.contacts().m[0]).epsilon(1e-9));
+    CHECK(sim.particles().torque[0] == Approx(sim.contacts().m[0]).epsilon(1e-9));
     // Beyond the cap: |M| stays at Fn beta r / 6.
     for (int k = 0; k < 200; ++k) drive(wi);
     CHECK(drive(wi) == Approx(-cap).epsilon(1e-9));

@@ -33,18 +33,19 @@ public:
     // Results of the last force evaluation.
     aligned_vector<S> fn, fs, m;   // contact frame (spec sign convention)
     aligned_vector<S> fx, fy;      // world-frame force on i
-    aligned_vector<S> torque;      // interleaved: [2c] moment on i, [2c + 1] moment on j
+    // No torque columns: the moment on a disc, fs r + m on i and fs r - m on j, is formed in the
+    // per-particle gather from fs and m, which saves two stores per row in the force loop.
 
     // CSR incidence: entries of particle p are incidence[offsets[p] .. offsets[p+1]),
-    // each encoded as 2 * contact + side (side 0: p is i, side 1: p is j), which is also the
-    // index of p's moment in `torque`.
+    // each encoded as 2 * contact + side (side 0: p is i, side 1: p is j).
     std::vector<std::uint32_t> offsets, incidence;
 
     [[nodiscard]] std::size_t size() const noexcept { return count_; }
 
     [[nodiscard]] particle_pair pair(std::size_t c) const noexcept { return {i[c], j[c]}; }
-    [[nodiscard]] S torque_on_i(std::size_t c) const noexcept { return torque[2 * c]; }
-    [[nodiscard]] S torque_on_j(std::size_t c) const noexcept { return torque[2 * c + 1]; }
+    /// Moment of contact c on its disc i (radius ri) and on its disc j (radius rj).
+    [[nodiscard]] S torque_on_i(std::size_t c, S ri) const noexcept { return fs[c] * ri + m[c]; }
+    [[nodiscard]] S torque_on_j(std::size_t c, S rj) const noexcept { return fs[c] * rj - m[c]; }
 
     std::array<S*, HistorySize> history_columns() noexcept {
         std::array<S*, HistorySize> h{};
@@ -101,7 +102,6 @@ public:
         j.swap(new_j);
         count_ = n;
         for (auto* col : {&fn, &fs, &m, &fx, &fy}) col->assign(padded, S(0));
-        torque.assign(2 * padded, S(0));
         build_incidence(particle_count);
     }
 
