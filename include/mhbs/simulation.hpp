@@ -320,13 +320,29 @@ MHBS_OMP(omp simd)
             box.minimum_image(dx, dy);
             const auto kin = contact::compute_kinematics<scalar>(dx, dy, r[i], r[j], vx[j] - vx[i], vy[j] - vy[i],
                                                                  w[i], w[j], dt);
-            const auto f = contact_law::evaluate(law, kin, hist, k);
+            contact::contact_force<scalar> f;
+            if constexpr (contact_law::has_deferred_bond) f = contact_law::evaluate_deferred(law, kin, hist, k);
+            else f = contact_law::evaluate(law, kin, hist, k);
             fn[k] = f.fn;
             fs[k] = f.fs;
             if constexpr (contact_law::has_rolling || contact_law::has_bond) m[k] = f.m;  // else stays 0
             // Force on i: -Fn n + Fs t with t = (-ny, nx).
             fx[k] = -f.fn * kin.nx - f.fs * kin.ny;
             fy[k] = -f.fn * kin.ny + f.fs * kin.nx;
+        }
+        if constexpr (contact_law::has_deferred_bond) {
+            // Pass 2: the few bonds near their envelope, scalar (log and pow).
+            for (std::size_t k = begin; k < end; ++k) {
+                if (!contact_law::pending(hist, k)) continue;
+                const std::uint32_t i = ci[k], j = cj[k];
+                const auto kin = kinematics(i, j);
+                const auto f = contact_law::resolve(law, kin, hist, k);
+                fn[k] += f.fn;
+                fs[k] += f.fs;
+                m[k] += f.m;
+                fx[k] = -fn[k] * kin.nx - fs[k] * kin.ny;
+                fy[k] = -fn[k] * kin.ny + fs[k] * kin.nx;
+            }
         }
     }
 

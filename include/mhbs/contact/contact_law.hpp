@@ -61,6 +61,38 @@ struct contact_law {
         return f;
     }
 
+    /// A bond part that splits its work into a vectorisable pass and a rare exact pass.
+    static constexpr bool has_deferred_bond = requires { Bond::envelope_pending; };
+
+    /// Pass 1 of evaluate() for a deferred bond: the same force, except that a row left pending
+    /// (Bond::pending) lacks its bond part until resolve() returns it.
+    template <class S>
+    static contact_force<S> evaluate_deferred(const parameters& p, const contact_kinematics<S>& k, S* const* h,
+                                              std::size_t c) noexcept {
+        const auto part = Particle::apply(p.particle, k, h[0][c]);
+        contact_force<S> f{part.fn, part.fs, S(0)};
+        if constexpr (has_rolling) {
+            f.m = Rolling::apply(p.rolling, k, S(p.particle.kn), part.fn, h[rolling_offset][c]);
+        }
+        const auto bond = Bond::apply_deferred(p.bond, k, h + bond_offset, c);
+        f.fn += bond.fn;
+        f.fs += bond.fs;
+        f.m += bond.m;
+        return f;
+    }
+
+    template <class S>
+    static bool pending(const S* const* h, std::size_t c) noexcept {
+        return Bond::pending(h + bond_offset, c);
+    }
+
+    /// Pass 2 for a pending row: the bond part to add to the row's force.
+    template <class S>
+    static contact_force<S> resolve(const parameters& p, const contact_kinematics<S>& k, S* const* h,
+                                    std::size_t c) noexcept {
+        return Bond::resolve(p.bond, k, h + bond_offset, c);
+    }
+
     /// Stiffness the contact presents now: the particle part while touching, plus an active bond.
     template <class S>
     static contact_stiffness stiffness(const parameters& p, const contact_kinematics<S>& k,

@@ -2,8 +2,9 @@
 //
 // A bond lives in the contact store's history columns of its pair, so it is carried across
 // neighbour rebuilds like any history and costs nothing in a scene without this part. The kernel
-// is branch-light: the intact and debris laws are both evaluated and the state selects, so the
-// contact loop keeps one shape for bonded and unbonded rows. Envelope resistances are compared
+// runs in two passes: a branch-free one over every row (the intact and debris laws are both
+// evaluated and the state selects, so the contact loop vectorises), then Eq. 9's log and pow only
+// for the few bonds whose trial forces leave a cheap inner ellipse. Envelope resistances are compared
 // without division (Fs^2 R_rb^2 + M^2 R_sb^2 >= R_sb^2 R_rb^2), so a vanishing resistance at
 // Fn_b -> -R_tb cannot produce 0/0.
 //
@@ -121,11 +122,28 @@ struct hydrate_bond {
         return true;
     }
 
+    /// Mode-column mark of a row whose bond pass 1 took as holding without evaluating Eq. 9: its
+    /// trial forces lie outside the cheap inner ellipse, so resolve() must decide. Positive, so the
+    /// failure log (negative modes) never reads it.
+    static constexpr double envelope_pending = 8.0;
+
+    /// Exact bond force and history update of row c (pass 1, then pass 2 if marked).
     template <class S>
     static contact_force<S> apply(const parameters& p, const contact_kinematics<S>& k, S* const* h,
                                   std::size_t c) noexcept {
+        const contact_force<S> f = apply_deferred(p, k, h, c);
+        if (pending(h, c)) return resolve(p, k, h, c);
+        return f;
+    }
+
+    /// Pass 1, branch-free so the contact loop vectorises: Eq. 5-8 for every row (rows without a
+    /// bond give zero through the selects), except Eq. 9's log and pow. A bond whose trial forces
+    /// are not surely inside the envelope is stored as holding (trial shear force and moment in
+    /// history), marked pending, and contributes no force until resolve() adds it.
+    template <class S>
+    static contact_force<S> apply_deferred(const parameters& p, const contact_kinematics<S>& k, S* const* h,
+                                           std::size_t c) noexcept {
         const S st = h[state][c];
-        if (st == S(0)) return {S(0), S(0), S(0)};  // most rows: no bond (never formed, or deleted)
         const bool intact = st == S(1);
         const bool debris = st == S(2);
         const S kn_b = h[kn][c];
@@ -137,54 +155,77 @@ struct hydrate_bond {
         const S fs_trial = h[fs][c] + ks_b * k.dus;   // Eq. 5b
         const S m_trial = h[m][c] - km_b * k.dtheta;  // Eq. 5c
 
-        // Eq. 8 on the intact bond's trial forces, resistances of Eq. 9.
+        // Eq. 8 on the intact bond's trial forces.
         const S r_tb = b * S(p.sigma_t), r_cb = b * S(p.sigma_c);
         const bool fails_tension = fn_trial < -r_tb;
         const bool fails_compression = fn_trial > r_cb;
-        bool fails_shear = false;
-        if (intact && !fails_tension && !fails_compression) {
-            // The envelope shape x (1 + g (ln 1/x)^f) is at least x, so R_sb >= mu_b R_cb x and
-            // R_rb >= B R_cb x / 6. When the trial forces are inside that smaller ellipse the bond
-            // holds and the log and pow of Eq. 9 (half the bonded scene's time) are not needed.
-            const S span = r_cb + r_tb;
-            const S x = span > S(0) ? (fn_trial + r_tb) / span : S(0);
-            const S rs_lo = S(p.mu_b) * r_cb * x, rr_lo = b * r_cb * x / S(6);
-            const S rs_lo2 = rs_lo * rs_lo, rr_lo2 = rr_lo * rr_lo;
-            const bool surely_holds =
-                fs_trial * fs_trial * rr_lo2 + m_trial * m_trial * rs_lo2 < rs_lo2 * rr_lo2;
-            if (!surely_holds) {
-                const S fn_env = std::clamp(fn_trial, -r_tb, r_cb);
-                const S r_sb = ::mhbs::shear_resistance<S>(fn_env, r_tb, r_cb, S(p.mu_b), S(p.envelope.g_s),
-                                                           S(p.envelope.f_s));
-                const S r_rb = ::mhbs::rolling_resistance<S>(fn_env, r_tb, r_cb, b, S(p.envelope.g_r),
-                                                             S(p.envelope.f_r));
-                const S rs2 = r_sb * r_sb, rr2 = r_rb * r_rb;
-                fails_shear = fs_trial * fs_trial * rr2 + m_trial * m_trial * rs2 >= rs2 * rr2;
-            }
-        }
-        const bond_failure failure = fails_tension       ? bond_failure::tension
-                                     : fails_compression ? bond_failure::compression
-                                     : fails_shear       ? (fn_trial < S(0) ? bond_failure::shear_tension
-                                                                            : bond_failure::shear_compression)
-                                                         : bond_failure::none;
+        // The envelope shape x (1 + g (ln 1/x)^f) is at least x, so R_sb >= mu_b R_cb x and
+        // R_rb >= B R_cb x / 6. Inside that smaller ellipse the bond surely holds; outside it
+        // resolve() evaluates Eq. 9 (its log and pow were half the bonded scene's time).
+        const S span = r_cb + r_tb;
+        const S x = span > S(0) ? (fn_trial + r_tb) / span : S(0);
+        const S rs_lo = S(p.mu_b) * r_cb * x, rr_lo = b * r_cb * x / S(6);
+        const S rs_lo2 = rs_lo * rs_lo, rr_lo2 = rr_lo * rr_lo;
+        const bool surely_holds = fs_trial * fs_trial * rr_lo2 + m_trial * m_trial * rs_lo2 < rs_lo2 * rr_lo2;
+        // Bitwise & and | on the bools: && and || become selects GCC 12 cannot vectorise here.
+        const bool failed = intact & (fails_tension | fails_compression);
+        const bool is_pending = intact & !failed & !surely_holds;
+        const S failure = fails_tension ? S(double(bond_failure::tension)) : S(double(bond_failure::compression));
 
         // Debris after failure (spec choice): compression only, residual friction and moment caps.
-        const bool residual = debris || (intact && failure != bond_failure::none);
+        const bool residual = debris | failed;
         const S fn_debris = std::max(S(0), fn_trial);
         const S fs_debris = std::clamp(fs_trial, -S(p.mu_b) * fn_debris, S(p.mu_b) * fn_debris);
         const S m_cap = fn_debris * b / S(6);
         const S m_debris = std::clamp(m_trial, -m_cap, m_cap);
         // Deleted for good after a tension failure or once the debris separates (un_b <= 0).
-        const bool deleted = (intact && failure == bond_failure::tension) || (residual && !(un_b > S(0)));
+        const bool deleted = (intact & fails_tension) | (residual & !(un_b > S(0)));
+        const bool holds = intact & !failed;
+        const bool carries_debris = residual & !deleted;
 
-        contact_force<S> f{S(0), S(0), S(0)};
-        if (intact && failure == bond_failure::none) {
-            f = {fn_trial, fs_trial, m_trial};
-        } else if (residual && !deleted) {
-            f = {fn_debris, fs_debris, m_debris};
-        }
-        if (intact && failure != bond_failure::none) h[mode][c] = -S(double(failure));
+        h[mode][c] = failed ? -failure : (is_pending ? S(envelope_pending) : h[mode][c]);
         h[state][c] = deleted ? S(0) : (residual ? S(2) : st);
+        const S f_fn = holds ? fn_trial : (carries_debris ? fn_debris : S(0));
+        const S f_fs = holds ? fs_trial : (carries_debris ? fs_debris : S(0));
+        const S f_m = holds ? m_trial : (carries_debris ? m_debris : S(0));
+        h[fs][c] = f_fs;
+        h[m][c] = f_m;
+        return {is_pending ? S(0) : f_fn, is_pending ? S(0) : f_fs, is_pending ? S(0) : f_m};
+    }
+
+    template <class S>
+    [[nodiscard]] static bool pending(const S* const* h, std::size_t c) noexcept {
+        return h[mode][c] == S(envelope_pending);
+    }
+
+    /// Pass 2 for a pending row (after apply_deferred on the same step): Eq. 9 decides whether the
+    /// intact bond fails in shear; returns the bond's force, to be added to the row's.
+    template <class S>
+    static contact_force<S> resolve(const parameters& p, const contact_kinematics<S>& k, S* const* h,
+                                    std::size_t c) noexcept {
+        const S b = h[width][c];
+        const S un_b = k.un - h[un0][c];
+        const S fn_trial = h[kn][c] * un_b;
+        const S fs_trial = h[fs][c], m_trial = h[m][c];  // pass 1 stored the trial values
+        const S r_tb = b * S(p.sigma_t), r_cb = b * S(p.sigma_c);
+        const S fn_env = std::clamp(fn_trial, -r_tb, r_cb);
+        const S r_sb = ::mhbs::shear_resistance<S>(fn_env, r_tb, r_cb, S(p.mu_b), S(p.envelope.g_s), S(p.envelope.f_s));
+        const S r_rb = ::mhbs::rolling_resistance<S>(fn_env, r_tb, r_cb, b, S(p.envelope.g_r), S(p.envelope.f_r));
+        const S rs2 = r_sb * r_sb, rr2 = r_rb * r_rb;
+        if (!(fs_trial * fs_trial * rr2 + m_trial * m_trial * rs2 >= rs2 * rr2)) {
+            h[mode][c] = S(0);
+            return {fn_trial, fs_trial, m_trial};
+        }
+        const bond_failure failure = fn_trial < S(0) ? bond_failure::shear_tension : bond_failure::shear_compression;
+        h[mode][c] = -S(double(failure));
+        contact_force<S> f{S(0), S(0), S(0)};
+        if (un_b > S(0)) {  // debris; else deleted
+            const S fn_debris = fn_trial;
+            const S m_cap = fn_debris * b / S(6);
+            f = {fn_debris, std::clamp(fs_trial, -S(p.mu_b) * fn_debris, S(p.mu_b) * fn_debris),
+                 std::clamp(m_trial, -m_cap, m_cap)};
+        }
+        h[state][c] = un_b > S(0) ? S(2) : S(0);
         h[fs][c] = f.fs;
         h[m][c] = f.m;
         return f;
