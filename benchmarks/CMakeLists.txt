@@ -6,3 +6,11 @@ foreach(src IN LISTS mhbs_benchmarks)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE mhbs::mhbs mhbs_own_flags benchmark::benchmark)
 endforeach()
+
+# Plain programs (not Google Benchmark) driven by their scripts: scaling of the step cost with the
+# particle count and coordination (benchmarks/scaling/run_scaling.sh), and the stability study
+# rows (benchmarks/stability/run_stability.sh).
+foreach(name IN ITEMS scaling stability)
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}/${name}.cpp)
+  target_link_libraries(${name} PRIVATE mhbs::mhbs mhbs_own_flags)
+endforeach()
