@@ -35,6 +35,8 @@ arguments make_arguments() {
             {"strain-rate", "1/s", "axial strain rate of the shear stage (default 0.25; the source used 8.33e-4)", false},
             {"max-strain", "eps", "axial strain at which shearing stops (default 0.15)", false},
             {"sample-strain", "eps", "axial strain between history rows (default 1e-4)", false},
+            {"frame-strain", "eps",
+             "axial strain between frames of vtk/particles.pvd and frames/ (default 0.005; 0: none)", false},
             {"dt", "s|auto", "time step: a fixed value (refused above the stability bound) or auto (default)", false},
             {"dt-safety", "f", "automatic time step as this fraction of dt_crit (default 0.8)", false},
             {"density-scaling", "F", "multiply masses and inertias by F (quasi-static runs; default 1)", false},
@@ -112,6 +114,7 @@ int main(int argc, char** argv) {
     arguments args = make_arguments();
     mhbs::protocol::biaxial_settings settings;
     std::string out;
+    double frame_strain = 0.005;
     try {
         args.parse(argc, argv);
         if (args.help()) {
@@ -121,6 +124,8 @@ int main(int argc, char** argv) {
         settings = settings_from(args);
         out = args.text("out", "out/biaxial");
         settings.validate();
+        frame_strain = args.number("frame-strain", 0.005);
+        mhbs::require_in_closed("--frame-strain", frame_strain, 0.0, settings.max_strain);
     } catch (const usage_error& e) {
         fmt::print(stderr, "biaxial: {}\n", e.what());
         return 2;
@@ -137,6 +142,7 @@ int main(int argc, char** argv) {
                             : any_test(std::in_place_index<1>, settings);
         mhbs::protocol::biaxial_output output(out, settings);
         mhbs::protocol::attach_pictures(output);
+        output.set_frame_strain(frame_strain);
         mhbs::protocol::biaxial_observer terminal;
         if (!quiet) {
             terminal.log = [](const std::string& stage, const std::string& msg) {
@@ -168,7 +174,8 @@ int main(int argc, char** argv) {
         std::string pictures;
         for (const char* name : {"stress_strain.png", "specimen_O.png", "specimen_B.png", "specimen_E.png"})
             if (std::filesystem::exists(out + "/" + name)) pictures += fmt::format(", {}", name);
-        fmt::print("results in {}/ (history.csv, summary.json{})\n", out, pictures);
+        fmt::print("results in {}/ (history.csv, summary.json{}; ParaView: vtk/states.pvd{})\n", out, pictures,
+                   output.frames_written() ? fmt::format(", vtk/particles.pvd with {} frames", output.frames_written()) : "");
     } catch (const mhbs::invalid_parameter& e) {
         fmt::print(stderr, "biaxial: {}\n", e.what());
         return 2;

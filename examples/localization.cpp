@@ -3,12 +3,18 @@
 // circles for every saved state after O, since O and since the previous state, detects the bands of
 // each criterion of spec section 9 (deformation, stress, bond breakage, APR), and writes the fields
 // (CSV), pictures (SVG + PNG) and bands.json (per state and criterion: inclination, thickness in
-// D50, per band; the average over the criteria; the band type).
+// D50, per band; the average over the criteria; the band type). Then the evolution inside and
+// outside the band (measure/band_evolution.hpp): void ratio and Omega against eps_a in circles placed
+// in and beside the band found at E (or given with --circle), over the frame series frames/ (or the
+// named states when the run wrote no frames): band_evolution.csv and band_evolution.png.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <string>
@@ -18,9 +24,11 @@
 #include <fmt/format.h>
 
 #include "common/arguments.hpp"
+#include "mhbs/io/chart.hpp"
 #include "mhbs/io/json_object.hpp"
 #include "mhbs/io/png.hpp"
 #include "mhbs/io/specimen_picture.hpp"
+#include "mhbs/measure/band_evolution.hpp"
 #include "mhbs/measure/field_pictures.hpp"
 #include "mhbs/measure/localization.hpp"
 #include "mhbs/measure/result_folder.hpp"
@@ -43,6 +51,11 @@ arguments make_arguments() {
             {"circle-radius", "m", "radius of the measurement circles (default 3 D50)", false},
             {"grid", "NxM", "N columns x M rows of circles (default: cells of one D50)", false},
             {"states", "LETTERS", "states to analyse, among ABCDE (default: all saved)", false},
+            {"circle", "x,y,r[,in|out][;...]",
+             "evolution circles at the reference state (m; default: placed in and beside the band found at E)", false},
+            {"evolution-circles", "N", "automatic circles per band inside it, and as many outside (1-50; default 3)", false},
+            {"evolution-radius", "m", "radius of the automatic circles (default: half the band thickness, 2-3 D50)", false},
+            {"fixed-circles", "", "evolution circles stay in place (default: they follow their discs)", true},
             {"no-png", "", "SVG only", true},
         });
 }
@@ -108,12 +121,82 @@ void add_band_lines(mhbs::io::specimen_view& v, const std::vector<m::band>& band
     }
 }
 
+/// --circle "x,y,r[,in|out];...": circles in metres; in/out given or, when omitted, from the bands.
+struct user_circle {
+    m::measurement_circle circle;
+    int side = -1;  // 1 inside, 0 outside, -1 from the bands
+};
+
+std::vector<user_circle> parse_circles(const std::string& text) {
+    std::vector<user_circle> out;
+    std::size_t from = 0;
+    while (from <= text.size()) {
+        const std::size_t end = std::min(text.find(';', from), text.size());
+        const std::string item = text.substr(from, end - from);
+        from = end + 1;
+        if (item.find_first_not_of(" ") == std::string::npos) continue;
+        std::vector<std::string> parts;
+        std::size_t a = 0;
+        while (true) {
+            const std::size_t c = item.find(',', a);
+            parts.push_back(item.substr(a, c == std::string::npos ? std::string::npos : c - a));
+            if (c == std::string::npos) break;
+            a = c + 1;
+        }
+        if (parts.size() < 3 || parts.size() > 4)
+            throw usage_error(fmt::format("--circle expects x,y,r[,in|out] (metres), got '{}'", item));
+        double v[3];
+        for (int k = 0; k < 3; ++k) {
+            char* e = nullptr;
+            v[k] = std::strtod(parts[std::size_t(k)].c_str(), &e);
+            if (e == parts[std::size_t(k)].c_str() || *e != '\0' || !std::isfinite(v[k]))
+                throw usage_error(fmt::format("--circle: '{}' in '{}' is not a number", parts[std::size_t(k)], item));
+        }
+        if (!(v[2] > 0)) throw mhbs::invalid_parameter("--circle radius", v[2], "> 0 (m)");
+        user_circle u{{v[0], v[1], v[2]}, -1};
+        if (parts.size() == 4) {
+            if (parts[3] == "in") u.side = 1;
+            else if (parts[3] == "out") u.side = 0;
+            else throw usage_error(fmt::format("--circle: side must be 'in' or 'out', got '{}'", parts[3]));
+        }
+        out.push_back(u);
+    }
+    if (out.empty()) throw usage_error("--circle expects at least one x,y,r");
+    return out;
+}
+
+/// Two charts one above the other in one SVG (chart.hpp draws one per document).
+void write_two_panels(const mhbs::io::chart& top, const mhbs::io::chart& bottom, const std::string& svg) {
+    constexpr int width = 900, height = 430;
+    mhbs::io::svg_canvas cv(width, 2 * height);
+    int k = 0;
+    for (const auto* c : {&top, &bottom}) {
+        const std::string part = fmt::format("{}.panel{}.svg", svg, k);
+        mhbs::io::write_chart_svg(*c, part, width, height);
+        std::ifstream file(part, std::ios::binary);
+        std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+        file.close();
+        fs::remove(part);
+        // Both panels name their clip path "plot-area"; ids must be unique in one document.
+        for (std::size_t at = text.find("plot-area"); at != std::string::npos; at = text.find("plot-area", at + 12))
+            text.replace(at, 9, fmt::format("plot-area{}", k));
+        cv.raw(fmt::format("<g transform=\"translate(0,{})\">\n", k * height));
+        cv.raw(text);
+        cv.raw("</g>\n");
+        ++k;
+    }
+    cv.save(svg);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     arguments args = make_arguments();
     std::string in, out, only;
     std::optional<std::pair<int, int>> grid_size;
+    std::vector<user_circle> user_circles;
+    int per_band = 3;
+    double evolution_radius = 0;
     try {
         args.parse(argc, argv);
         if (args.help()) {
@@ -127,7 +210,16 @@ int main(int argc, char** argv) {
         only = args.text("states", "ABCDE");
         if (args.has("circle-radius") && !(args.number("circle-radius", 0) > 0))
             throw usage_error("--circle-radius must be positive (m)");
+        if (args.has("circle")) user_circles = parse_circles(args.text("circle", ""));
+        const auto n = args.integer("evolution-circles", 3);
+        mhbs::require_in_closed("--evolution-circles", double(n), 1, 50);
+        per_band = int(n);
+        evolution_radius = args.number("evolution-radius", 0.0);
+        if (args.has("evolution-radius")) mhbs::require_positive("--evolution-radius", evolution_radius);
     } catch (const usage_error& e) {
+        fmt::print(stderr, "localization: {}\n", e.what());
+        return 2;
+    } catch (const mhbs::invalid_parameter& e) {
         fmt::print(stderr, "localization: {}\n", e.what());
         return 2;
     }
@@ -181,6 +273,7 @@ int main(int argc, char** argv) {
 
         mhbs::io::json_object by_state;
         std::vector<std::string> files;
+        std::map<char, std::vector<m::band>> band_since_o;  // per state: deformation bands (APR if none)
         fmt::print("{:<6} {:<8} {:<14} {:>6}  {}\n", "state", "since", "criterion", "type", "bands (inclination deg, thickness D50)");
         for (std::size_t si = 1; si < states.size(); ++si) {
             const char S = states[si].name;
@@ -272,6 +365,13 @@ int main(int argc, char** argv) {
                 rj.object("average", aj);
                 fmt::print("{:<6} {:<8} {:<14} {:>6} {}\n", S, R, "average", avg.type, line.empty() ? "  no band" : line);
                 state_json.object(fmt::format("since_{}", R), rj);
+                if (R == 'O') {
+                    for (auto c : {m::band_criterion::deformation, m::band_criterion::apr})
+                        if (per.count(c) && !per[c].bands.empty()) {
+                            band_since_o[S] = per[c].bands;
+                            break;
+                        }
+                }
 
                 // Pictures.
                 const m::disc_layer discs{now.x, now.y, now.r};
@@ -331,6 +431,113 @@ int main(int argc, char** argv) {
             by_state.object(std::string(1, S), state_json);
         }
 
+        // Evolution inside and outside the band.
+        mhbs::io::json_object evo_json;
+        {
+            char ref_state = 0;
+            for (std::size_t si = 1; si < states.size(); ++si)
+                if (only.find(states[si].name) != std::string::npos) ref_state = states[si].name;  // the last
+            for (const auto& s : states)
+                if (s.name == 'E' && only.find('E') != std::string::npos) ref_state = 'E';
+            auto frames = m::read_frame_series(in);
+            std::string source = fmt::format("frames/ ({} frames)", frames.size());
+            if (frames.size() < 2) {
+                frames.clear();
+                for (const auto& s : states) frames.push_back({s.eps_a, disc.at(s.name)});
+                source = fmt::format("named states ({} frames; run biaxial with --frame-strain for a finer series)",
+                                     frames.size());
+            }
+            double ref_eps = frames.back().eps_a;
+            for (const auto& s : states)
+                if (s.name == ref_state) ref_eps = s.eps_a;
+            std::size_t reference = 0;
+            for (std::size_t f = 1; f < frames.size(); ++f)
+                if (std::abs(frames[f].eps_a - ref_eps) < std::abs(frames[reference].eps_a - ref_eps)) reference = f;
+            const std::vector<m::band> bands = ref_state && band_since_o.count(ref_state) ? band_since_o.at(ref_state)
+                                                                                        : std::vector<m::band>{};
+            std::vector<m::evolution_circle> circles;
+            if (!user_circles.empty()) {
+                for (const auto& u : user_circles)
+                    circles.push_back({u.circle, u.side >= 0 ? u.side == 1 : m::inside_bands(bands, u.circle.x, u.circle.y)});
+            } else {
+                m::circle_placement cp;
+                cp.per_band = per_band;
+                cp.radius = evolution_radius;
+                cp.d50 = d50;
+                circles = m::place_circles(bands, m::outline_of(frames[reference].discs, d50), cp);
+            }
+            evo_json.string("frames", source)
+                .string("reference_state", ref_state ? std::string(1, ref_state) : "")
+                .number("reference_eps_a", frames[reference].eps_a)
+                .string("circles_from", user_circles.empty() ? "band at the reference state" : "--circle")
+                .boolean("follow_material", !args.has("fixed-circles"))
+                .integer("circles", (long long)circles.size());
+            if (circles.empty()) {
+                evo_json.string("note", bands.empty() ? "no band found at the reference state: no circles placed (give --circle)"
+                                                      : "no circle fits inside the specimen");
+                fmt::print("evolution: no circles ({})\n", bands.empty() ? "no band at the reference state" : "none fits");
+            } else {
+                m::band_evolution_options eo;
+                eo.follow_material = !args.has("fixed-circles");
+                const auto rows = m::band_evolution(frames, reference, circles, eo);
+                m::write_band_evolution_csv(rows, out + "/band_evolution.csv");
+                files.push_back("band_evolution.csv");
+
+                mhbs::io::chart ce, co;
+                ce.title = fmt::format("Void ratio in circles inside (red) and outside (blue) the band, placed at {:.2f} %",
+                                       100 * frames[reference].eps_a);
+                ce.x_label = co.x_label = "axial strain eps_a (%)";
+                ce.y_label = "planar void ratio e";
+                co.title = "Pure rotation value Omega (Eq. 15) in the same circles";
+                co.y_label = "Omega (rad)";
+                bool named_in = false, named_out = false;
+                double end_e[2] = {0, 0}, end_w[2] = {0, 0}, start_e[2] = {0, 0};
+                int count[2] = {0, 0};
+                for (std::size_t c = 0; c < circles.size(); ++c) {
+                    const bool inside = circles[c].inside;
+                    bool& named = inside ? named_in : named_out;
+                    mhbs::io::series se{named ? "" : (inside ? "inside the band" : "outside the band"), {}, {},
+                                        inside ? "#d62728" : "#1f77b4"};
+                    se.width = 1.6;
+                    named = true;
+                    mhbs::io::series so = se;
+                    for (const auto& r : rows)
+                        if (r.circle == c) {
+                            se.x.push_back(100 * r.eps_a);
+                            se.y.push_back(r.void_ratio);
+                            so.x.push_back(100 * r.eps_a);
+                            so.y.push_back(r.omega);
+                        }
+                    ce.lines.push_back(se);
+                    co.lines.push_back(so);
+                    const int side = inside ? 1 : 0;
+                    ++count[side];
+                    start_e[side] += se.y.front();
+                    end_e[side] += se.y.back();
+                    end_w[side] += so.y.back();
+                }
+                const std::string svg = out + "/band_evolution.svg";
+                write_two_panels(ce, co, svg);
+                to_png(svg);
+                files.push_back("band_evolution.svg");
+                for (int side = 1; side >= 0; --side) {
+                    if (!count[side]) continue;
+                    const double n = count[side];
+                    const char* name = side ? "inside" : "outside";
+                    mhbs::io::json_object sj;
+                    sj.integer("circles", count[side])
+                        .number("void_ratio_start", start_e[side] / n)
+                        .number("void_ratio_end", end_e[side] / n)
+                        .number("omega_end", end_w[side] / n);
+                    evo_json.object(name, sj);
+                    fmt::print("evolution ({}, reference {:.2f} %): {} circles {}: void ratio {:.4f} -> {:.4f}, Omega at the "
+                               "end {:+.4f} rad\n",
+                               source, 100 * frames[reference].eps_a, count[side], name, start_e[side] / n,
+                               end_e[side] / n, end_w[side] / n);
+                }
+            }
+        }
+
         mhbs::io::json_object j;
         j.string("input", in)
             .number("d50", d50)
@@ -341,6 +548,7 @@ int main(int argc, char** argv) {
         j.string("states", names);
         for (std::size_t k = 0; k < notes.size(); ++k) j.string(fmt::format("note_{}", k + 1), notes[k]);
         j.object("results", by_state);
+        j.object("evolution", evo_json);
         j.save(out + "/bands.json");
         fmt::print("results in {}/ (bands.json, {} files of fields and pictures{})\n", out, files.size(),
                    png && mhbs::io::png_converter_available() ? ", SVG + PNG" : ", SVG");

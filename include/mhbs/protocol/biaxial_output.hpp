@@ -4,11 +4,23 @@
 //   particles_<S>.csv  disc state at the named states; broken_bonds_<S>.csv (midpoint, mode 1-4)
 //                      and contacts_<S>.csv (centres of the pair, normal force) with it
 //   summary.json  written (atomically) at the end
+//   vtk/particles_<S>.vtp, contacts_<S>.vtp, bonds_<S>.vtp  ParaView files of each named state,
+//                      indexed by vtk/states.pvd (timestep = eps_a)
+//   with frames on (set_frame_strain): every frame_strain of axial strain, from O on,
+//   vtk/particles_<kkkk>.vtp (and contacts_, bonds_) indexed by vtk/particles.pvd (contacts.pvd,
+//   bonds.pvd), and frames/particles_<kkkk>.csv (x, y, r, rotation) indexed by frames/frames.csv
+//   (frame, eps_a), the data of measure/band_evolution.hpp. Indexes are rewritten whole after each
+//   frame (tmp + rename), so a crash leaves complete frames and a complete index.
 // Pictures are drawn by a callback so the layer that draws them stays separate from the physics.
 #pragma once
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,9 +31,12 @@
 
 #include "mhbs/io/csv_log.hpp"
 #include "mhbs/io/json_object.hpp"
+#include "mhbs/io/specimen_picture.hpp"  // mosaic_colours
+#include "mhbs/io/vtk.hpp"
 #include "mhbs/protocol/biaxial_test.hpp"
 
 namespace mhbs::protocol {
+
 
 class biaxial_output {
 public:
@@ -38,7 +53,23 @@ public:
                                      "kinetic_energy", "dt"});
         timing_ = std::make_unique<io::csv_log>(dir_ + "/timing.csv",
                                                 std::vector<std::string>{"step", "eps_a", "wall_seconds"});
+        std::filesystem::create_directories(dir_ + "/vtk");
+        states_pvd_ = io::vtk_collection(dir_ + "/vtk/states.pvd");
     }
+
+    /// A frame every `eps` of axial strain during shear (0: none), from O on.
+    void set_frame_strain(double eps) {
+        require_in_closed("frame_strain", eps, 0.0, settings_.max_strain);
+        frame_strain_ = eps;
+        if (eps > 0 && frames_.empty()) {
+            std::filesystem::create_directories(dir_ + "/frames");
+            particles_pvd_ = io::vtk_collection(dir_ + "/vtk/particles.pvd");
+            contacts_pvd_ = io::vtk_collection(dir_ + "/vtk/contacts.pvd");
+            bonds_pvd_ = io::vtk_collection(dir_ + "/vtk/bonds.pvd");
+        }
+    }
+    [[nodiscard]] double frame_strain() const noexcept { return frame_strain_; }
+    [[nodiscard]] std::size_t frames_written() const noexcept { return frames_.size(); }
 
     void set_picture_writer(picture_writer w) { pictures_ = std::move(w); }
     void set_chart_writer(chart_writer w) { charts_ = std::move(w); }
@@ -62,9 +93,32 @@ public:
                 peak_ = s;  // kept until the peak is known
                 return;
             }
+            if (s.state == 'O') mosaic_ = mosaic_of(s);
             write_snapshot(s);
+            if (s.state == 'O' && frame_strain_ > 0) write_frame(s);  // frame 0
         };
+        if (frame_strain_ > 0) {
+            o.frame_strain = frame_strain_;
+            o.frame = [this](const specimen_snapshot& s, const biaxial_result&) { write_frame(s); };
+        }
         return o;
+    }
+
+    /// Writes the next frame of the series (VTK and CSV) and rewrites the indexes.
+    void write_frame(const specimen_snapshot& s) {
+        if (frame_strain_ <= 0) return;
+        if (mosaic_.size() != s.x.size()) mosaic_ = mosaic_of(s);
+        const std::size_t k = frames_.size();
+        const std::string tag = fmt::format("{:04d}", k);
+        write_vtk(s, tag);
+        particles_pvd_.add(s.eps_a, fmt::format("particles_{}.vtp", tag));
+        contacts_pvd_.add(s.eps_a, fmt::format("contacts_{}.vtp", tag));
+        bonds_pvd_.add(s.eps_a, fmt::format("bonds_{}.vtp", tag));
+        write_particles_csv(fmt::format("{}/frames/particles_{}.csv", dir_, tag), s);
+        frames_.push_back(s.eps_a);
+        std::string index = "frame,eps_a\n";
+        for (std::size_t f = 0; f < frames_.size(); ++f) index += fmt::format("{},{:.17g}\n", f, frames_[f]);
+        io::write_file_atomically(dir_ + "/frames/frames.csv", index);
     }
 
     /// Called once at the end: the peak snapshot, summary.json, charts.
@@ -158,6 +212,54 @@ private:
     picture_writer pictures_;
     chart_writer charts_;
     std::string picture_states_ = "OBE";
+    double frame_strain_ = 0;
+    std::vector<double> frames_;  // eps_a of each frame written
+    std::vector<std::uint32_t> mosaic_;
+    io::vtk_collection states_pvd_, particles_pvd_, contacts_pvd_, bonds_pvd_;
+
+    /// Mosaic blocks about 4 d50 wide from the discs at the start of shear (the rule of
+    /// biaxial_pictures.hpp, so ParaView colours match the PNGs).
+    static std::vector<std::uint32_t> mosaic_of(const specimen_snapshot& o) {
+        double x0 = 1e300, x1 = -1e300, rsum = 0;
+        for (std::size_t k = 0; k < o.x.size(); ++k) {
+            x0 = std::min(x0, o.x[k] - o.r[k]);
+            x1 = std::max(x1, o.x[k] + o.r[k]);
+            rsum += o.r[k];
+        }
+        const double block = 8.0 * rsum / double(std::max<std::size_t>(1, o.x.size()));
+        const int columns = std::max(2, int(std::lround((x1 - x0) / block)));
+        const int rows = std::max(2, int(std::lround((o.top - o.bottom) / block)));
+        return io::mosaic_colours(o.x, o.y, x0, o.bottom, x1, o.top, columns, rows);
+    }
+
+    static void write_particles_csv(const std::string& path, const specimen_snapshot& s) {
+        std::string text = "x,y,r,rotation\n";
+        auto out = std::back_inserter(text);
+        for (std::size_t k = 0; k < s.x.size(); ++k)
+            fmt::format_to(out, "{:.17g},{:.17g},{:.17g},{:.17g}\n", s.x[k], s.y[k], s.r[k], s.rotation[k]);
+        io::write_file_atomically(path, text);
+    }
+
+    /// vtk/particles_<tag>.vtp, contacts_<tag>.vtp, bonds_<tag>.vtp.
+    void write_vtk(const specimen_snapshot& s, const std::string& tag) const {
+        const std::string base = dir_ + "/vtk/";
+        io::vtk_discs d;
+        d.x = s.x;
+        d.y = s.y;
+        d.r = s.r;
+        d.rotation = s.rotation;
+        if (s.vx.size() == s.x.size()) d.vx = s.vx, d.vy = s.vy, d.w = s.w;
+        if (mosaic_.size() == s.x.size()) d.colour = mosaic_;
+        io::write_vtk_discs(fmt::format("{}particles_{}.vtp", base, tag), d);
+        std::vector<double> fn, fs;
+        for (const auto& f : s.contact_forces) fn.push_back(f[0]), fs.push_back(f[1]);
+        io::write_vtk_links(fmt::format("{}contacts_{}.vtp", base, tag), s.x, s.y, s.contact_pairs,
+                            {{"fn", fn}, {"fs", fs}});
+        std::vector<double> intact, mode;
+        for (auto m : s.bond_modes) intact.push_back(m == 0 ? 1.0 : 0.0), mode.push_back(double(m));
+        io::write_vtk_links(fmt::format("{}bonds_{}.vtp", base, tag), s.x, s.y, s.bond_pairs,
+                            {{"intact", intact, 1, true}, {"failure_mode", mode, 1, true}});
+    }
 
     template <std::size_t N>
     static void write_rows(const std::string& path, const char* header, const std::vector<std::array<double, N>>& rows) {
@@ -171,16 +273,10 @@ private:
         std::filesystem::rename(path + ".tmp", path);
     }
 
-    void write_snapshot(const specimen_snapshot& s) const {
-        {
-            const std::string path = fmt::format("{}/particles_{}.csv", dir_, s.state);
-            auto out = fmt::output_file(path + ".tmp");
-            out.print("x,y,r,rotation\n");
-            for (std::size_t k = 0; k < s.x.size(); ++k)
-                out.print("{:.17g},{:.17g},{:.17g},{:.17g}\n", s.x[k], s.y[k], s.r[k], s.rotation[k]);
-            out.close();
-            std::filesystem::rename(path + ".tmp", path);
-        }
+    void write_snapshot(const specimen_snapshot& s) {
+        write_particles_csv(fmt::format("{}/particles_{}.csv", dir_, s.state), s);
+        write_vtk(s, std::string(1, s.state));
+        states_pvd_.add(s.eps_a, fmt::format("particles_{}.vtp", s.state));
         write_rows(fmt::format("{}/broken_bonds_{}.csv", dir_, s.state), "x,y,mode", s.broken_bonds);
         write_rows(fmt::format("{}/contacts_{}.csv", dir_, s.state), "x_i,y_i,x_j,y_j,fn", s.forces);
         if (pictures_ && picture_states_.find(s.state) != std::string::npos) pictures_(s, dir_);

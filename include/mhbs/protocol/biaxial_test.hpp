@@ -82,6 +82,10 @@ struct biaxial_observer {
     std::function<void(const std::string& stage, double fraction, const biaxial_sample&, double steps_per_second,
                        double seconds_left)>
         progress;
+    /// Frames: every `frame_strain` of axial strain (0: none) the shear stage hands `frame` a
+    /// snapshot (state 'F'). Checked once per history row, so frames off cost nothing per step.
+    double frame_strain = 0;
+    std::function<void(const specimen_snapshot&, const biaxial_result&)> frame;
 };
 
 namespace detail {
@@ -304,8 +308,8 @@ private:
         for (std::size_t k = 0; k < c.size(); ++k) {
             if (c.history[off + bond::state][k] != 1.0) continue;
             radii.push_back(c.history[off + bond::width][k] / s_.beta_b);
-            res.bond_stiffness_min = std::min(res.bond_stiffness_min, c.history[off + bond::kn][k]);
-            res.bond_stiffness_max = std::max(res.bond_stiffness_max, c.history[off + bond::kn][k]);
+            res.bond_stiffness_min = std::min(res.bond_stiffness_min, double(c.history[off + bond::kn][k]));
+            res.bond_stiffness_max = std::max(res.bond_stiffness_max, double(c.history[off + bond::kn][k]));
         }
         if (radii.empty()) res.bond_stiffness_min = 0;
         res.saturation = radii.empty() ? 0.0 : hydrate_saturation(radii, s_.beta_b, void_area);
@@ -348,6 +352,7 @@ private:
         const std::array<std::pair<char, double>, 3> fixed{{{'C', 0.02}, {'D', 0.06}, {'E', 0.10}}};
         std::size_t next_fixed = 0;
         double next_sample = s_.sample_strain;
+        double next_frame = obs.frame_strain;
         double initial_modulus = 0;
         bool yielded = false;
         double last_report = t0;
@@ -378,6 +383,10 @@ private:
             m.wall_seconds = detail::clock_seconds() - t_start;
             res.history.push_back(m);
             if (obs.sample) obs.sample(m, res);
+            if (obs.frame && obs.frame_strain > 0 && m.eps_a + 1e-12 >= next_frame) {
+                while (next_frame <= m.eps_a + 1e-12) next_frame += obs.frame_strain;
+                obs.frame(take_snapshot('F', sim, m.eps_a), res);
+            }
             // A, initial yield: with bonds, when 1 % of them have broken (bonded specimens peak within a
             // few 1e-4 of strain, before a modulus-based rule can see anything); without bonds, when
             // the secant modulus falls below 70 % of its early value (the curve leaves the line).

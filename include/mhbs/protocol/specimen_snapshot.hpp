@@ -18,6 +18,14 @@ struct specimen_snapshot {
     std::vector<std::array<double, 3>> broken_bonds;  // midpoint x, y and failure mode 1-4
     std::vector<std::array<double, 5>> forces;        // x_i, y_i, x_j, y_j, normal force (compression > 0)
     std::int64_t bonds_intact = 0;
+    // For the VTK files (io/vtk.hpp): velocities and spins; force-carrying contacts by disc pair with
+    // fn (compression > 0) and fs; every bond formed by disc pair, mode 0 while intact, else the
+    // failure mode 1-4.
+    std::vector<double> vx, vy, w;
+    std::vector<std::array<std::uint32_t, 2>> contact_pairs;
+    std::vector<std::array<double, 2>> contact_forces;
+    std::vector<std::array<std::uint32_t, 2>> bond_pairs;
+    std::vector<std::uint8_t> bond_modes;
 };
 
 template <class Simulation>
@@ -31,6 +39,9 @@ specimen_snapshot take_snapshot(char state, const Simulation& sim, double eps_a)
         s.y.push_back(p.y[k]);
         s.r.push_back(p.r[k]);
         s.rotation.push_back(p.rotation[k]);
+        s.vx.push_back(p.vx[k]);
+        s.vy.push_back(p.vy[k]);
+        s.w.push_back(p.w[k]);
     }
     const auto& b = sim.boundary();
     s.left_chain = b.side_outline(0);
@@ -42,6 +53,22 @@ specimen_snapshot take_snapshot(char state, const Simulation& sim, double eps_a)
     const auto& c = sim.contacts();
     for (std::size_t k = 0; k < c.size(); ++k)
         if (c.fn[k] != 0.0) s.forces.push_back({p.x[c.i[k]], p.y[c.i[k]], p.x[c.j[k]], p.y[c.j[k]], c.fn[k]});
+    for (std::size_t k = 0; k < c.size(); ++k)
+        if (c.fn[k] != 0.0 || c.fs[k] != 0.0) {
+            s.contact_pairs.push_back({c.i[k], c.j[k]});
+            s.contact_forces.push_back({double(c.fn[k]), double(c.fs[k])});
+        }
+    using law = typename Simulation::contact_law;
+    const auto* bond_state = c.history[law::bond_offset + law::bond_part::state].data();
+    for (std::size_t k = 0; k < c.size(); ++k)
+        if (bond_state[k] == 1.0) {  // intact (debris and deleted bonds are in the failure log)
+            s.bond_pairs.push_back({c.i[k], c.j[k]});
+            s.bond_modes.push_back(0);
+        }
+    for (const auto& e : sim.bonds().events) {
+        s.bond_pairs.push_back({e.i, e.j});
+        s.bond_modes.push_back(std::uint8_t(e.mode));
+    }
     s.bonds_intact = std::int64_t(sim.intact_bonds());
     return s;
 }
