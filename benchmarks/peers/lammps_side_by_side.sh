@@ -25,6 +25,9 @@
 #      scene for both codes (the bonded scene uses its own automatic dt: bonds are stiffer),
 #      skin 1e-3 m with displacement-triggered rebuilds in both (LAMMPS: neigh_modify delay 0
 #      every 1 check yes), 50 warm-up steps then STEPS timed steps;
+#      With PRESSURE=1e6 the settled packing is then pressed between the four walls to 1 MPa (the
+#      biaxial test's consolidated state: about three touching contacts per disc instead of one);
+#      files get a _p<PRESSURE> suffix.
 #   6. prints particle-steps/s (medians over the repeats) and the ratios mhbs/LAMMPS, and writes
 #      benchmarks/results/$MACHINE.csv (raw rows) and $MACHINE-summary.csv.
 #
@@ -40,6 +43,7 @@ REPEATS=${REPEATS:-3}
 PARTICLES=${PARTICLES:-24000}
 SEED=${SEED:-2}          # seed 1 of generate_specimen(for_particles(24000)) stops with a blow-up
 SETTLE=${SETTLE:-4000}
+PRESSURE=${PRESSURE:-0}  # > 0: press the settled packing between servo walls to this stress (Pa)
 WARMUP=${WARMUP:-50}
 WORK=${WORK:-$ROOT/build-peers}
 RESULTS=$ROOT/benchmarks/results
@@ -65,12 +69,19 @@ for prog in make_packing mhbs_driver; do
         "$ROOT/benchmarks/peers/$prog.cpp" -lfmt -o "$WORK/$prog"
 done
 
-PACKING=$RESULTS/packing_${PARTICLES}_seed${SEED}.txt
+SUFFIX=""
+[ "$PRESSURE" != 0 ] && SUFFIX=_p$PRESSURE
+PACKING=$RESULTS/packing_${PARTICLES}_seed${SEED}${SUFFIX}.txt
 if [ ! -s "$PACKING" ]; then
     echo "== generating $PACKING (about 2 minutes for 24,000 discs)"
     # one thread: on a shared machine a waiting OpenMP thread can stall every step (a 2-thread
     # generation took over 4 minutes under load instead of about 70 s on one thread)
-    OMP_NUM_THREADS=1 "$WORK/make_packing" "$PACKING.tmp" "$PARTICLES" "$SEED" "$SETTLE"
+    LOOSE=$RESULTS/packing_${PARTICLES}_seed${SEED}.txt
+    if [ "$PRESSURE" != 0 ] && [ -s "$LOOSE" ]; then
+        OMP_NUM_THREADS=1 "$WORK/make_packing" --press "$LOOSE" "$PACKING.tmp" "$PRESSURE"
+    else
+        OMP_NUM_THREADS=1 "$WORK/make_packing" "$PACKING.tmp" "$PARTICLES" "$SEED" "$SETTLE" "$PRESSURE"
+    fi
     mv "$PACKING.tmp" "$PACKING"
 fi
 
@@ -130,7 +141,7 @@ lammps_input hooke >"$WORK/in.hooke"
 lammps_input rolling >"$WORK/in.rolling"
 
 # --- runs --------------------------------------------------------------------------------------
-RAW=$RESULTS/$MACHINE.csv
+RAW=$RESULTS/$MACHINE$SUFFIX.csv
 if [ -z "${SUMMARY_ONLY:-}" ]; then  # SUMMARY_ONLY=1: recompute the summary of an existing $RAW
 echo "repeat,code,scene,threads,discs,steps,seconds,particle_steps_per_s,dt,rebuilds,rows,touching,bonds,cpu_seconds" >"$RAW"
 
@@ -173,7 +184,7 @@ echo "== done in $(($(date +%s) - start)) s (load average after: $(cut -d' ' -f1
 fi
 
 # --- medians and ratios ------------------------------------------------------------------------
-SUMMARY=$RESULTS/$MACHINE-summary.csv
+SUMMARY=$RESULTS/$MACHINE$SUFFIX-summary.csv
 awk -F, 'NR > 1 { key = $2 "," $3 "," $4; v[key] = v[key] " " $8 }
     END {
         for (k in v) {
