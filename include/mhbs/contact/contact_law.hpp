@@ -47,17 +47,8 @@ struct contact_law {
     template <class S>
     static contact_force<S> evaluate(const parameters& p, const contact_kinematics<S>& k, S* const* h,
                                      std::size_t c) noexcept {
-        const auto part = Particle::apply(p.particle, k, h[0][c]);
-        contact_force<S> f{part.fn, part.fs, S(0)};
-        if constexpr (has_rolling) {
-            f.m = Rolling::apply(p.rolling, k, S(p.particle.kn), part.fn, h[rolling_offset][c]);
-        }
-        if constexpr (has_bond) {
-            const auto bond = Bond::apply(p.bond, k, h + bond_offset, c);
-            f.fn += bond.fn;
-            f.fs += bond.fs;
-            f.m += bond.m;
-        }
+        contact_force<S> f = particle_and_rolling(p, k, h, c);
+        if constexpr (has_bond) add(f, Bond::apply(p.bond, k, h + bond_offset, c));
         return f;
     }
 
@@ -69,15 +60,8 @@ struct contact_law {
     template <class S>
     static contact_force<S> evaluate_deferred(const parameters& p, const contact_kinematics<S>& k, S* const* h,
                                               std::size_t c) noexcept {
-        const auto part = Particle::apply(p.particle, k, h[0][c]);
-        contact_force<S> f{part.fn, part.fs, S(0)};
-        if constexpr (has_rolling) {
-            f.m = Rolling::apply(p.rolling, k, S(p.particle.kn), part.fn, h[rolling_offset][c]);
-        }
-        const auto bond = Bond::apply_deferred(p.bond, k, h + bond_offset, c);
-        f.fn += bond.fn;
-        f.fs += bond.fs;
-        f.m += bond.m;
+        contact_force<S> f = particle_and_rolling(p, k, h, c);
+        add(f, Bond::apply_deferred(p.bond, k, h + bond_offset, c));
         return f;
     }
 
@@ -117,6 +101,22 @@ struct contact_law {
     static bool keeps_alive(const S* const* h, std::size_t c) noexcept {
         if constexpr (has_bond) return Bond::keeps_alive(h + bond_offset, c);
         else return false;
+    }
+
+private:
+    template <class S>
+    static contact_force<S> particle_and_rolling(const parameters& p, const contact_kinematics<S>& k, S* const* h,
+                                                 std::size_t c) noexcept {
+        const auto part = Particle::apply(p.particle, k, h[0][c]);
+        contact_force<S> f{part.fn, part.fs, S(0)};
+        if constexpr (has_rolling) f.m = Rolling::apply(p.rolling, k, S(p.particle.kn), part.fn, h[rolling_offset][c]);
+        return f;
+    }
+    template <class S>
+    static void add(contact_force<S>& f, const contact_force<S>& bond) noexcept {
+        f.fn += bond.fn;
+        f.fs += bond.fs;
+        f.m += bond.m;
     }
 };
 
