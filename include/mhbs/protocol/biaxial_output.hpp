@@ -37,6 +37,21 @@
 
 namespace mhbs::protocol {
 
+/// Mosaic block ids from the discs' positions at the start of shear: blocks about 4 d50 wide.
+/// One rule for the PNG snapshots and the VTK files, so their colours match.
+inline std::vector<std::uint32_t> mosaic_at_start(const specimen_snapshot& o) {
+    double x0 = 1e300, x1 = -1e300, rsum = 0;
+    for (std::size_t k = 0; k < o.x.size(); ++k) {
+        x0 = std::min(x0, o.x[k] - o.r[k]);
+        x1 = std::max(x1, o.x[k] + o.r[k]);
+        rsum += o.r[k];
+    }
+    const double block = 8.0 * rsum / double(std::max<std::size_t>(1, o.x.size()));
+    const int columns = std::max(2, int(std::lround((x1 - x0) / block)));
+    const int rows = std::max(2, int(std::lround((o.top - o.bottom) / block)));
+    return io::mosaic_colours(o.x, o.y, x0, o.bottom, x1, o.top, columns, rows);
+}
+
 
 class biaxial_output {
 public:
@@ -93,7 +108,7 @@ public:
                 peak_ = s;  // kept until the peak is known
                 return;
             }
-            if (s.state == 'O') mosaic_ = mosaic_of(s);
+            if (s.state == 'O') mosaic_ = mosaic_at_start(s);
             write_snapshot(s);
             if (s.state == 'O' && frame_strain_ > 0) write_frame(s);  // frame 0
         };
@@ -107,7 +122,7 @@ public:
     /// Writes the next frame of the series (VTK and CSV) and rewrites the indexes.
     void write_frame(const specimen_snapshot& s) {
         if (frame_strain_ <= 0) return;
-        if (mosaic_.size() != s.x.size()) mosaic_ = mosaic_of(s);
+        if (mosaic_.size() != s.x.size()) mosaic_ = mosaic_at_start(s);
         const std::size_t k = frames_.size();
         const std::string tag = fmt::format("{:04d}", k);
         write_vtk(s, tag);
@@ -216,21 +231,6 @@ private:
     std::vector<double> frames_;  // eps_a of each frame written
     std::vector<std::uint32_t> mosaic_;
     io::vtk_collection states_pvd_, particles_pvd_, contacts_pvd_, bonds_pvd_;
-
-    /// Mosaic blocks about 4 d50 wide from the discs at the start of shear (the rule of
-    /// biaxial_pictures.hpp, so ParaView colours match the PNGs).
-    static std::vector<std::uint32_t> mosaic_of(const specimen_snapshot& o) {
-        double x0 = 1e300, x1 = -1e300, rsum = 0;
-        for (std::size_t k = 0; k < o.x.size(); ++k) {
-            x0 = std::min(x0, o.x[k] - o.r[k]);
-            x1 = std::max(x1, o.x[k] + o.r[k]);
-            rsum += o.r[k];
-        }
-        const double block = 8.0 * rsum / double(std::max<std::size_t>(1, o.x.size()));
-        const int columns = std::max(2, int(std::lround((x1 - x0) / block)));
-        const int rows = std::max(2, int(std::lround((o.top - o.bottom) / block)));
-        return io::mosaic_colours(o.x, o.y, x0, o.bottom, x1, o.top, columns, rows);
-    }
 
     static void write_particles_csv(const std::string& path, const specimen_snapshot& s) {
         std::string text = "x,y,r,rotation\n";

@@ -17,20 +17,6 @@
 
 namespace mhbs::protocol {
 
-/// Mosaic block ids from the discs' positions at the start of shear: blocks about 4 d50 wide.
-inline std::vector<std::uint32_t> mosaic_at_start(const specimen_snapshot& o) {
-    double x0 = 1e300, x1 = -1e300, rsum = 0;
-    for (std::size_t k = 0; k < o.x.size(); ++k) {
-        x0 = std::min(x0, o.x[k] - o.r[k]);
-        x1 = std::max(x1, o.x[k] + o.r[k]);
-        rsum += o.r[k];
-    }
-    const double block = 8.0 * rsum / double(std::max<std::size_t>(1, o.x.size()));
-    const int columns = std::max(2, int(std::lround((x1 - x0) / block)));
-    const int rows = std::max(2, int(std::lround((o.top - o.bottom) / block)));
-    return io::mosaic_colours(o.x, o.y, x0, o.bottom, x1, o.top, columns, rows);
-}
-
 inline void write_specimen_picture(const specimen_snapshot& s, const std::vector<std::uint32_t>& mosaic,
                                    const std::string& directory, bool with_forces = false) {
     io::specimen_view v;
