@@ -279,7 +279,10 @@ private:
                                  double(k + 1) / std::max(elapsed, 1e-9), -1.0);
                 }
                 err_mean = std::abs(0.5 * (platen_stress(sim, true) + platen_stress(sim, false)) - target) / target;
-                if (err_mean < s_.consolidation_tolerance && unbalanced < s_.unbalanced_tolerance)
+                // Each platen, not only their mean: the servo drives the mean, and a 6,000-disc
+                // specimen stopped on the mean alone had its bottom platen 0.54 % off.
+                if (std::max({err_mean, err_top, err_bottom}) < s_.consolidation_tolerance &&
+                    unbalanced < s_.unbalanced_tolerance)
                     break;
             }
         }
