@@ -14,3 +14,8 @@ foreach(name IN ITEMS scaling stability)
   add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}/${name}.cpp)
   target_link_libraries(${name} PRIVATE mhbs::mhbs mhbs_own_flags)
 endforeach()
+
+# The speed-accuracy study's compile-time knobs (float, linked cells, Verlet skin) on the biaxial
+# protocol of examples/biaxial.cpp (benchmarks/tradeoff/run_study.sh, docs/speed-accuracy.md).
+add_executable(knobs ${CMAKE_CURRENT_SOURCE_DIR}/tradeoff/knobs.cpp)
+target_link_libraries(knobs PRIVATE mhbs::mhbs mhbs_own_flags)

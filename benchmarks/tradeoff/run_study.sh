@@ -12,49 +12,76 @@
 #   <results>/pareto.svg     error in peak q and largest error against wall time (log-log), Pareto
 #                            front, seed spread of the reference; .png if
 #                            rsvg-convert is installed
+# and, for the rows added after the platen-stress change of b2e3077 (each platen's load divided by
+# its own width; the "v2" rows, compared only with the reference rerun by the same binary, ref_v2):
+#   <results>/knobs.csv      float against double, linked cells against the Verlet list, Verlet
+#                            skin (benchmarks/tradeoff/knobs.cpp), errors against ref_v2; also the
+#                            particle-count rows, without errors (other settings)
+#   <results>/sizes_v2.csv   particle count at 1 1/s to 5 %: mean and spread over the seeds, platen speed
+#   <results>/knobs_check/   knobs --skin 1e-3 against biaxial on a short run: history.csv identical?
 #
 # usage: benchmarks/tradeoff/run_study.sh [results-dir]        (default out/tradeoff)
 # environment:
 #   BIAXIAL=path        the program (default build/examples/biaxial)
-#   SEEDS_6000="1 2 3"  seeds of the 6,000-disc runs (e.g. "1" when time is short)
+#   KNOBS=path          the knob program (default build/benchmarks/knobs; cmake --build build --target knobs)
+#   SEEDS_6000="1 2 3"  seeds of the 6,000-disc runs at 1 1/s to 10 % (e.g. "1" when time is short)
+#   SEEDS_24000="1 2 3" seeds of the 24,000-disc v2 runs (1 1/s to 5 %); "" runs none
+#   JOBS=1              simulations run at the same time (each on one thread)
 #   SUMMARY_ONLY=1      do not run anything, only summarise what is there
+#
+# Each run's folder also gets time.txt: "real user sys" seconds of the process (bash's time).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin=${BIAXIAL:-$root/build/examples/biaxial}
+knobs=${KNOBS:-$root/build/benchmarks/knobs}
 res=${1:-out/tradeoff}
 seeds_6000=${SEEDS_6000:-1 2 3}
+seeds_24000=${SEEDS_24000-1 2 3}
+jobs_max=${JOBS:-1}
 mkdir -p "$res"
 [[ -x $bin ]] || { echo "run_study.sh: $bin not found (cmake --build build --target biaxial)" >&2; exit 2; }
 
 # Fixed for every run: the state, a short test (10 % axial strain), history rows every 2e-5 of axial
 # strain (the bonded peak is near 3-6e-4: the default 1e-4 would quantise eps_a at peak by ~20 %).
-common=(--temperature 274 --water-pressure 10e6 --confining 1e6 --max-strain 0.10 --sample-strain 2e-5
-        --threads 1 --quiet)
+# --max-strain is given per row (0.10; the v2 particle-count rows 0.05).
+common=(--temperature 274 --water-pressure 10e6 --confining 1e6 --sample-strain 2e-5 --threads 1 --quiet)
 # The reference: the most accurate setting affordable here.
 REF_N=1500 REF_RATE=0.25 REF_SAFETY=0.5 REF_F=1 REF_SEED=1
 
 # rows: knob value seed folder; the folder is shared when two rows are the same run
 rows=()
-run() {  # run FOLDER ARGS...: one simulation unless its summary.json exists
-    local dir=$res/$1
-    shift
+declare -A launched=()
+run_with() {  # run_with PROGRAM FOLDER ARGS...: one simulation unless its summary.json exists
+    local prog=$1 dir=$res/$2
+    shift 2
     if [[ -f $dir/summary.json ]]; then
         echo "skip  $dir (summary.json exists)"
         return
     fi
+    # a folder shared by two rows runs once (with JOBS > 1 its summary.json may not exist yet)
+    [[ -n ${launched[$dir]:-} ]] && return
     [[ -n ${SUMMARY_ONLY:-} ]] && { echo "missing $dir"; return; }
+    [[ -x $prog ]] || { echo "run_study.sh: $prog not found, $dir not run" >&2; return; }
+    # at most jobs_max simulations at a time
+    while (( $(jobs -rp | wc -l) >= jobs_max )); do wait -n || true; done
     mkdir -p "$dir"
-    local cmd=("$bin" "${common[@]}" "$@" --out "$dir")
+    local cmd=("$prog" "${common[@]}" "$@" --out "$dir")
     echo "${cmd[*]}" >"$dir/command.txt"
     echo "run   ${cmd[*]}"
-    if ! "${cmd[@]}" >"$dir/run.log" 2>&1; then
-        echo "run_study.sh: failed, see $dir/run.log" >&2
-        rm -f "$dir/summary.json"
-    fi
+    launched[$dir]=1
+    (
+        TIMEFORMAT='%R %U %S'
+        if ! { time "${cmd[@]}" >"$dir/run.log" 2>&1; } 2>"$dir/time.txt"; then
+            echo "run_study.sh: failed, see $dir/run.log" >&2
+            rm -f "$dir/summary.json"
+        fi
+    ) &
+    (( jobs_max > 1 )) || wait
 }
+run() { run_with "$bin" "$@"; }
 point() {  # point KNOB VALUE FOLDER N RATE SAFETY F SEED
     rows+=("$1 $2 $8 $3")
-    run "$3" --particles "$4" --strain-rate "$5" --dt-safety "$6" --density-scaling "$7" --seed "$8"
+    run "$3" --particles "$4" --strain-rate "$5" --dt-safety "$6" --density-scaling "$7" --seed "$8" --max-strain 0.10
 }
 
 point reference "-" ref $REF_N $REF_RATE $REF_SAFETY $REF_F $REF_SEED
@@ -92,6 +119,56 @@ for s in 1 2 3; do point equal_platen_speed 400@0.5 n400_rate0.5_seed$s 400 0.5 
 point equal_platen_speed 6000@0.5 n6000_rate0.5_seed1 6000 0.5 $REF_SAFETY $REF_F 1
 # the fast preset of build/examples/biaxial (--preset fast: 400 discs, 0.5 1/s, dt safety 0.95, F = 1), 3 seeds
 for s in 1 2 3; do point preset_fast 400@0.5/s0.95 fast_seed$s 400 0.5 0.95 1 $s; done
+
+# ---- v2 rows: after b2e3077 (each platen's stress uses its own width) ------------------------------
+# The rows above ran before that commit; their reference is not comparable with a run of a later
+# binary. ref_v2 reruns the reference with the current binary, and every v2 knob row is compared
+# with it only.
+rows2=()
+point2() {  # point2 KNOB VALUE FOLDER PROGRAM ARGS...: the reference settings plus ARGS
+    local knob=$1 value=$2 folder=$3 prog=$4
+    shift 4
+    rows2+=("$knob $value $REF_SEED $folder")
+    run_with "$prog" "$folder" --particles $REF_N --strain-rate $REF_RATE --dt-safety $REF_SAFETY \
+        --density-scaling $REF_F --seed $REF_SEED --max-strain 0.10 "$@"
+}
+point2 reference_v2 - ref_v2 "$bin"
+# scalar type: mh_biaxial<float> (Verlet list, skin 1e-3 m) against mh_biaxial<double> (ref_v2)
+point2 scalar double ref_v2 "$bin"
+point2 scalar float knob_float "$knobs" --scalar float
+# neighbour policy: linked cells rebuilt every step against the Verlet list (skin 1e-3 m, ref_v2)
+point2 neighbour verlet ref_v2 "$bin"
+point2 neighbour linked_cells knob_cells "$knobs" --neighbour cells
+# Verlet skin (m); 1e-3 is mh_biaxial<double>'s default, i.e. ref_v2 (knobs_check: the same bits)
+for k in 2.5e-4 5e-4; do point2 skin $k knob_skin_$k "$knobs" --skin $k; done
+point2 skin 1e-3 ref_v2 "$bin"
+point2 skin 2e-3 knob_skin_2e-3 "$knobs" --skin 2e-3
+# particle count with seed spread, at 1 1/s to 5 % axial strain. Platen speed = 1 1/s x height:
+# about 0.41, 0.82 and 1.64 m/s for 1,500, 6,000 and 24,000 discs (sizes_v2.csv).
+for n in 1500 6000 24000; do
+    seeds="1 2 3"
+    [[ $n == 24000 ]] && seeds=$seeds_24000
+    for s in $seeds; do
+        rows2+=("particles_v2 $n $s v2_n${n}_rate1_seed$s")
+        run v2_n${n}_rate1_seed$s --particles $n --strain-rate 1 --dt-safety $REF_SAFETY --density-scaling $REF_F \
+            --seed $s --max-strain 0.05
+    done
+done
+# knobs --skin 1e-3 computes what biaxial computes: a short run of both, history.csv compared
+check=$res/knobs_check
+if [[ -z ${SUMMARY_ONLY:-} && ! -f $check/result.txt && -x $knobs ]]; then
+    wait
+    short=(--particles 400 --strain-rate 1 --dt-safety 0.5 --density-scaling 1 --seed 1 --max-strain 0.01)
+    mkdir -p "$check"
+    "$bin" "${common[@]}" "${short[@]}" --out "$check/biaxial" >"$check/biaxial.log" 2>&1 || true
+    "$knobs" "${common[@]}" "${short[@]}" --skin 1e-3 --out "$check/knobs" >"$check/knobs.log" 2>&1 || true
+    if cmp -s "$check/biaxial/history.csv" "$check/knobs/history.csv"; then
+        echo "identical: history.csv of biaxial and of knobs --skin 1e-3 (${short[*]})" >"$check/result.txt"
+    else
+        echo "DIFFERENT: history.csv of biaxial and of knobs --skin 1e-3 (${short[*]})" >"$check/result.txt"
+    fi
+fi
+wait  # the last simulations
 
 # ---- summary (awk) ----------------------------------------------------------------------------
 # One line per folder from its summary.json (top-level keys are indented by two spaces).
@@ -271,5 +348,96 @@ awk -F, -v refwall="$(awk '$1 == "reference" { print $5 }' "$data")" '
     }' "$res/table.csv" >"$res/pareto.svg"
 command -v rsvg-convert >/dev/null && rsvg-convert -o "$res/pareto.png" "$res/pareto.svg"
 
-echo "wrote $res/table.csv, $res/sizes.csv, $res/means.csv, $res/pareto.svg"
+# ---- v2 summary (awk) ------------------------------------------------------------------------------
+# One line per v2 row from summary.json (top-level keys, and inputs.height / inputs.strain_rate) and
+# time.txt. A row whose run failed gets status "failed" and the last line of its run.log as notes.
+extract2() {  # extract2 FOLDER-PATH RUN
+    local cpu=-1
+    [[ -f $1/time.txt ]] && cpu=$(awk 'NF == 3 { printf "%.1f", $2 + $3 }' "$1/time.txt")
+    if [[ ! -f $1/summary.json ]]; then
+        echo "$2 failed $cpu"
+        return
+    fi
+    awk -v run="$2" -v cpu="$cpu" '
+        /^  "[a-zA-Z_]+": / { key = $1; gsub(/[":]/, "", key); val = $2; gsub(/,$/, "", val); v[key] = val }
+        /^    "(height|strain_rate)": / { key = $1; gsub(/[":]/, "", key); val = $2; gsub(/,$/, "", val); in_[key] = val }
+        END {
+            broken = v["broken_tension"] + v["broken_compression"] + v["broken_shear_tension"] + v["broken_shear_compression"]
+            rb = ("neighbour_rebuilds" in v) ? v["neighbour_rebuilds"] : -1
+            printf "%s ok %s %s %s %s %s %s %s %s %s %s %s %s %s %s %s %s %s\n", run, cpu, v["wall_seconds"], v["peak_q"],
+                   v["eps_a_at_peak"], v["residual_q"], v["final_eps_v"], broken, v["bonds_initial"], v["steps"],
+                   v["consolidation_steps"], v["consolidation_unbalanced_ratio"], rb, v["particles"], v["dt"],
+                   in_["strain_rate"], in_["height"], v["consolidation_error"]
+        }' "$1/summary.json"
+}
+data2=$res/.runs_v2.txt
+: >"$data2"
+for row in "${rows2[@]}"; do
+    read -r knob value seed folder <<<"$row"
+    [[ -d $res/$folder ]] || continue
+    echo "$knob $value $seed $(extract2 "$res/$folder" "$folder")" >>"$data2"
+done
+# knobs.csv. Fields of .runs_v2.txt: 1 knob 2 value 3 seed 4 run 5 status 6 cpu_s 7 wall_s 8 peak_q
+# 9 eps_a_at_peak 10 residual_q 11 final_eps_v 12 broken 13 bonds_initial 14 steps 15 consolidation_steps
+# 16 consolidation_unbalanced 17 rebuilds 18 particles 19 dt_end 20 strain_rate 21 height
+# 22 consolidation_error. cpu = user + sys of the process; rebuilds -1 where not counted (biaxial,
+# float). Errors in % against ref_v2 as in table.csv (max_abs_err_pct: largest |error| of peak q,
+# eps_a at peak, residual q, final eps_v and broken fraction); none for the particle-count rows.
+awk -v dir="$res" '
+    function err(x, r) { return r == 0 ? 0 : 100 * (x - r) / (r < 0 ? -r : r) }
+    function abs(x) { return x < 0 ? -x : x }
+    { line[NR] = $0 }
+    $1 == "reference_v2" && $5 == "ok" { for (k = 1; k <= NF; ++k) ref[k] = $k; ref[23] = ref[12] / ref[13]; have = 1 }
+    END {
+        print "knob,value,seed,run,status,particles,steps,consolidation_steps,consolidation_unbalanced_ratio," \
+              "consolidation_error,neighbour_rebuilds,cpu_seconds,wall_seconds,peak_q,eps_a_at_peak,residual_q,final_eps_v," \
+              "broken_bonds,bonds_initial,broken_fraction,dt_end,platen_speed,err_peak_q_pct,err_eps_a_at_peak_pct," \
+              "err_residual_q_pct,err_final_eps_v_pct,err_broken_fraction_pct,max_abs_err_pct,notes"
+        for (n = 1; n <= NR; ++n) {
+            split(line[n], f, " ")
+            if (f[5] != "ok") {
+                note = ""; cmd = "tail -n 1 \"" dir "/" f[4] "/run.log\" 2>/dev/null"
+                cmd | getline note; close(cmd); gsub(/,/, ";", note)
+                printf "%s,%s,%s,%s,failed,,,,,,,%s,,,,,,,,,,,,,,,,,%s\n", f[1], f[2], f[3], f[4], f[6], note
+                continue
+            }
+            f[23] = f[12] / f[13]
+            printf "%s,%s,%s,%s,ok,%s,%s,%s,%.3g,%.3g,%s,%s,%.1f,%.6g,%.6g,%.6g,%.6g,%d,%d,%.4f,%.4g,%.3g", f[1], f[2], f[3],
+                   f[4], f[18], f[14], f[15], f[16], f[22], f[17], f[6], f[7], f[8], f[9], f[10], f[11], f[12], f[13], f[23],
+                   f[19], f[20] * f[21]
+            if (f[1] == "particles_v2" || f[1] == "reference_v2" || !have) { printf ",,,,,,,\n"; continue }
+            for (k = 8; k <= 11; ++k) e[k] = err(f[k], ref[k])
+            e[23] = err(f[23], ref[23])
+            m = abs(e[23]); for (k = 8; k <= 11; ++k) if (abs(e[k]) > m) m = abs(e[k])
+            printf ",%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,\n", e[8], e[9], e[10], e[11], e[23], m
+        }
+    }' "$data2" >"$res/knobs.csv"
+# sizes_v2.csv: the particle-count rows, mean and sample standard deviation over the seeds.
+awk -F, '
+    BEGIN {
+        split("14 15 16 17 20 12 13", col, " ")
+        split("peak_q eps_a_at_peak residual_q final_eps_v broken_fraction cpu_seconds wall_seconds", name, " ")
+    }
+    NR > 1 && $1 == "particles_v2" && $5 == "ok" {
+        n = $2; c[n]++; seeds[n] = seeds[n] (c[n] > 1 ? " " : "") $3; v[n] += $22
+        for (j = 1; j <= 7; ++j) { k = col[j]; s[n, j] += $k; s2[n, j] += $k * $k }
+        if (!(n in seen)) { seen[n] = 1; order[++m] = n }
+    }
+    END {
+        printf "particles,seeds,platen_speed"
+        for (j = 1; j <= 7; ++j) printf ",%s_mean,%s_sd", name[j], name[j]
+        printf "\n"
+        for (i = 1; i <= m; ++i) {
+            n = order[i]; printf "%s,%s,%.3g", n, seeds[n], v[n] / c[n]
+            for (j = 1; j <= 7; ++j) {
+                mu = s[n, j] / c[n]; var = c[n] > 1 ? (s2[n, j] - c[n] * mu * mu) / (c[n] - 1) : 0
+                printf ",%.6g,%.3g", mu, (var > 0 ? sqrt(var) : 0)
+            }
+            printf "\n"
+        }
+    }' "$res/knobs.csv" >"$res/sizes_v2.csv"
+
+echo "wrote $res/table.csv, $res/sizes.csv, $res/means.csv, $res/pareto.svg, $res/knobs.csv, $res/sizes_v2.csv"
 column -s, -t <"$res/table.csv" 2>/dev/null | cut -c1-220 || cat "$res/table.csv"
+column -s, -t <"$res/knobs.csv" 2>/dev/null | cut -c1-260 || cat "$res/knobs.csv"
+if [[ -f $check/result.txt ]]; then cat "$check/result.txt"; fi
