@@ -116,6 +116,8 @@ public:
     [[nodiscard]] double top_load() const noexcept { return platens_.walls[1].load_y + end_load_[1]; }
     [[nodiscard]] double bottom_load() const noexcept { return -(platens_.walls[0].load_y + end_load_[0]); }
     [[nodiscard]] const std::array<chain, 2>& chains() const noexcept { return chains_; }
+    /// Mutable chains (for set-ups and tests); call rebuild() after moving chain discs.
+    [[nodiscard]] std::array<chain, 2>& chains() noexcept { return chains_; }
     [[nodiscard]] const rigid_walls& platens() const noexcept { return platens_; }
 
     /// The side of the specimen as drawn: the chain's disc centres, bottom to top.
@@ -224,6 +226,19 @@ public:
         std::sort(near_.begin(), near_.end(), [](const near_entry& a, const near_entry& b) {
             return std::tie(a.side, a.link, a.particle) < std::tie(b.side, b.link, b.particle);
         });
+        // Chain discs that are not neighbours repel: without it a chain shortened by axial strain
+        // folds, crosses itself and forms a loop that the confining pressure inflates (seen on a
+        // 6,000-disc test at 10 % strain). Neighbours keep their tension-only spring only.
+        self_near_.clear();
+        const double reach = 2 * s_.disc_radius + margin;
+        for (int side = 0; side < 2; ++side) {
+            const chain& c = chains_[side];
+            for (std::size_t a = 0; a < c.x.size(); ++a)
+                for (std::size_t b = a + 2; b < c.x.size(); ++b) {
+                    const double dx = c.x[b] - c.x[a], dy = c.y[b] - c.y[a];
+                    if (dx * dx + dy * dy < reach * reach) self_near_.push_back({std::uint8_t(side), std::uint32_t(a), std::uint32_t(b)});
+                }
+        }
         chain_moved_ = 0;
     }
 
@@ -247,6 +262,18 @@ public:
             c.fx[e.link] -= f * dx;
             c.fy[e.link] -= f * dy;
             lateral_load_[e.side] += std::abs(f * dx);
+        }
+        for (const auto& e : self_near_) {
+            chain& c = chains_[e.side];
+            const double dx = c.x[e.particle] - c.x[e.link], dy = c.y[e.particle] - c.y[e.link];
+            const double dist = std::hypot(dx, dy);
+            const double overlap = 2 * s_.disc_radius - dist;
+            if (overlap <= 0 || dist <= 0) continue;
+            const double f = s_.contact_stiffness * overlap / dist;
+            c.fx[e.particle] += f * dx;
+            c.fy[e.particle] += f * dy;
+            c.fx[e.link] -= f * dx;
+            c.fy[e.link] -= f * dy;
         }
         for (int side = 0; side < 2; ++side) {
             chain& c = chains_[side];
@@ -280,6 +307,10 @@ public:
         critical_step best;
         for (int side = 0; side < 2; ++side) touching[side].assign(chains_[side].x.size(), 0);
         for (const auto& e : near_) ++touching[e.side][e.link];
+        for (const auto& e : self_near_) {
+            ++touching[e.side][e.link];
+            ++touching[e.side][e.particle];
+        }
         for (int side = 0; side < 2; ++side)
             for (std::size_t k = 0; k < chains_[side].x.size(); ++k) {
                 const double kt = std::max(1, touching[side][k]) * s_.contact_stiffness + 2 * s_.spring_stiffness;
@@ -329,6 +360,7 @@ private:
     rigid_walls platens_;
     std::array<chain, 2> chains_;
     std::vector<near_entry> near_;
+    std::vector<near_entry> self_near_;  // pairs of non-neighbouring discs of one chain: link < particle
     double mass_ = 1;
     double chain_moved_ = 0;
     std::array<double, 2> lateral_load_{};
