@@ -236,7 +236,8 @@ public:
             for (std::size_t a = 0; a < c.x.size(); ++a)
                 for (std::size_t b = a + 2; b < c.x.size(); ++b) {
                     const double dx = c.x[b] - c.x[a], dy = c.y[b] - c.y[a];
-                    if (dx * dx + dy * dy < reach * reach) self_near_.push_back({std::uint8_t(side), std::uint32_t(a), std::uint32_t(b)});
+                    if (dx * dx + dy * dy < reach * reach)
+                        self_near_.push_back({std::uint8_t(side), std::uint32_t(a), std::uint32_t(b)});
                 }
         }
         chain_moved_ = 0;
@@ -265,15 +266,15 @@ public:
         }
         for (const auto& e : self_near_) {
             chain& c = chains_[e.side];
-            const double dx = c.x[e.particle] - c.x[e.link], dy = c.y[e.particle] - c.y[e.link];
+            const double dx = c.x[e.b] - c.x[e.a], dy = c.y[e.b] - c.y[e.a];
             const double dist = std::hypot(dx, dy);
             const double overlap = 2 * s_.disc_radius - dist;
             if (overlap <= 0 || dist <= 0) continue;
             const double f = s_.contact_stiffness * overlap / dist;
-            c.fx[e.particle] += f * dx;
-            c.fy[e.particle] += f * dy;
-            c.fx[e.link] -= f * dx;
-            c.fy[e.link] -= f * dy;
+            c.fx[e.b] += f * dx;
+            c.fy[e.b] += f * dy;
+            c.fx[e.a] -= f * dx;
+            c.fy[e.a] -= f * dy;
         }
         for (int side = 0; side < 2; ++side) {
             chain& c = chains_[side];
@@ -308,8 +309,8 @@ public:
         for (int side = 0; side < 2; ++side) touching[side].assign(chains_[side].x.size(), 0);
         for (const auto& e : near_) ++touching[e.side][e.link];
         for (const auto& e : self_near_) {
-            ++touching[e.side][e.link];
-            ++touching[e.side][e.particle];
+            ++touching[e.side][e.a];
+            ++touching[e.side][e.b];
         }
         for (int side = 0; side < 2; ++side)
             for (std::size_t k = 0; k < chains_[side].x.size(); ++k) {
@@ -360,7 +361,11 @@ private:
     rigid_walls platens_;
     std::array<chain, 2> chains_;
     std::vector<near_entry> near_;
-    std::vector<near_entry> self_near_;  // pairs of non-neighbouring discs of one chain: link < particle
+    struct chain_pair {
+        std::uint8_t side;
+        std::uint32_t a, b;  // two discs of one chain, b >= a + 2
+    };
+    std::vector<chain_pair> self_near_;
     double mass_ = 1;
     double chain_moved_ = 0;
     std::array<double, 2> lateral_load_{};

@@ -172,12 +172,8 @@ struct hydrate_bond {
         const bool is_pending = intact & !failed & !surely_holds;
         const S failure = fails_tension ? S(double(bond_failure::tension)) : S(double(bond_failure::compression));
 
-        // Debris after failure (spec choice): compression only, residual friction and moment caps.
         const bool residual = debris | failed;
-        const S fn_debris = std::max(S(0), fn_trial);
-        const S fs_debris = std::clamp(fs_trial, -S(p.mu_b) * fn_debris, S(p.mu_b) * fn_debris);
-        const S m_cap = fn_debris * b / S(6);
-        const S m_debris = std::clamp(m_trial, -m_cap, m_cap);
+        const contact_force<S> rest = debris_force(p, b, fn_trial, fs_trial, m_trial);
         // Deleted for good after a tension failure or once the debris separates (un_b <= 0).
         const bool deleted = (intact & fails_tension) | (residual & !(un_b > S(0)));
         const bool holds = intact & !failed;
@@ -185,12 +181,20 @@ struct hydrate_bond {
 
         h[mode][c] = failed ? -failure : (is_pending ? S(envelope_pending) : h[mode][c]);
         h[state][c] = deleted ? S(0) : (residual ? S(2) : st);
-        const S f_fn = holds ? fn_trial : (carries_debris ? fn_debris : S(0));
-        const S f_fs = holds ? fs_trial : (carries_debris ? fs_debris : S(0));
-        const S f_m = holds ? m_trial : (carries_debris ? m_debris : S(0));
+        const S f_fn = holds ? fn_trial : (carries_debris ? rest.fn : S(0));
+        const S f_fs = holds ? fs_trial : (carries_debris ? rest.fs : S(0));
+        const S f_m = holds ? m_trial : (carries_debris ? rest.m : S(0));
         h[fs][c] = f_fs;
         h[m][c] = f_m;
         return {is_pending ? S(0) : f_fn, is_pending ? S(0) : f_fs, is_pending ? S(0) : f_m};
+    }
+
+    /// Debris after failure (spec choice): compression only, residual friction and moment caps.
+    template <class S>
+    static contact_force<S> debris_force(const parameters& p, S b, S fn_trial, S fs_trial, S m_trial) noexcept {
+        const S fn = std::max(S(0), fn_trial);
+        const S m_cap = fn * b / S(6);
+        return {fn, std::clamp(fs_trial, -S(p.mu_b) * fn, S(p.mu_b) * fn), std::clamp(m_trial, -m_cap, m_cap)};
     }
 
     template <class S>
@@ -219,12 +223,7 @@ struct hydrate_bond {
         const bond_failure failure = fn_trial < S(0) ? bond_failure::shear_tension : bond_failure::shear_compression;
         h[mode][c] = -S(double(failure));
         contact_force<S> f{S(0), S(0), S(0)};
-        if (un_b > S(0)) {  // debris; else deleted
-            const S fn_debris = fn_trial;
-            const S m_cap = fn_debris * b / S(6);
-            f = {fn_debris, std::clamp(fs_trial, -S(p.mu_b) * fn_debris, S(p.mu_b) * fn_debris),
-                 std::clamp(m_trial, -m_cap, m_cap)};
-        }
+        if (un_b > S(0)) f = debris_force(p, b, fn_trial, fs_trial, m_trial);  // else deleted
         h[state][c] = un_b > S(0) ? S(2) : S(0);
         h[fs][c] = f.fs;
         h[m][c] = f.m;

@@ -2,7 +2,7 @@
 //
 //   (1) generate the unbonded specimen between rigid walls (or read a packing file);
 //   (2) replace the side walls by flexible membranes;
-//   (3) consolidate: membranes apply sigma_3, a stress-controlled top platen brings the mean platen
+//   (3) consolidate: membranes apply sigma_3, a stress-controlled top platen brings each platen's
 //       stress to sigma_3 (within tolerance) and the unbalanced force ratio below its bound;
 //   (4) form MH bonds with the properties at (T, sigma_w) (none with bonds off, or where L <= 0);
 //   (5) shear: the top platen moves down at eps_dot H0; the membranes keep holding sigma_3.
