@@ -436,9 +436,7 @@ int main(int argc, char** argv) {
         {
             char ref_state = 0;
             for (std::size_t si = 1; si < states.size(); ++si)
-                if (only.find(states[si].name) != std::string::npos) ref_state = states[si].name;  // the last
-            for (const auto& s : states)
-                if (s.name == 'E' && only.find('E') != std::string::npos) ref_state = 'E';
+                if (only.find(states[si].name) != std::string::npos) ref_state = states[si].name;  // the last (E if saved)
             auto frames = m::read_frame_series(in);
             std::string source = fmt::format("frames/ ({} frames)", frames.size());
             if (frames.size() < 2) {

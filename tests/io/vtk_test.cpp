@@ -323,7 +323,10 @@ TEST_CASE("biaxial output writes VTK at named states and a frame series indexed 
     auto obs = out.observer();
     mhbs::protocol::biaxial_result res;
     obs.snapshot(small_snapshot('O', 0.0, 0.0), res);  // named state O, and frame 0
-    out.write_frame(small_snapshot('F', 0.005, 1e-4));
+    // The protocol reaches frames through the observer's hook.
+    REQUIRE(obs.frame);
+    CHECK(obs.frame_strain == 0.005);
+    obs.frame(small_snapshot('F', 0.005, 1e-4), res);
     out.write_frame(small_snapshot('F', 0.0101, 2e-4));
     obs.snapshot(small_snapshot('C', 0.02, 3e-4), res);
     CHECK(out.frames_written() == 3);

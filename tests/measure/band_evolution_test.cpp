@@ -116,7 +116,10 @@ TEST_CASE("a rigid rotation of the whole assembly gives no pure rotation", "[mea
         frames.push_back({0.01 * f, d});
     }
     const auto rows = m::band_evolution(frames, 0, {{{0, 0, 16 * r}, true}, {{0, 50 * r, 12 * r}, false}});
-    for (const auto& p : rows) CHECK(p.omega == Approx(0).margin(1e-12));
+    for (const auto& p : rows) {
+        CHECK(p.omega == Approx(0).margin(1e-12));
+        if (p.eps_a > 0) CHECK(p.contacts > 0);  // Omega = 0 from contacts, not from an empty circle
+    }
     // The outside circle's centre turned with its discs: (0, 50 r) rotated by 3 W.
     CHECK(rows.back().x == Approx(-50 * r * std::sin(3 * W)).margin(0.02 * r));
     CHECK(rows.back().y == Approx(50 * r * std::cos(3 * W)).margin(0.02 * r));

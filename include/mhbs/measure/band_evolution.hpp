@@ -164,7 +164,6 @@ struct band_evolution_point {
     double x = 0, y = 0, r = 0;  // the circle at this frame
     double void_ratio = no_data;
     double omega = 0;            // rad, since frame 0
-    std::size_t discs = 0;       // disc centres in the circle at this frame
     std::size_t contacts = 0;    // contacts of the last interval in the circle
 };
 
@@ -246,7 +245,6 @@ struct band_evolution_options {
             p.circle = c;
             p.inside = circles[c].inside;
             p.x = mc.x, p.y = mc.y, p.r = mc.radius;
-            for (std::size_t k = 0; k < now.size(); ++k) p.discs += mc.contains(now.x[k], now.y[k]);
             const double area = outline.inside_area(mc);
             if (area >= 0.5 * mc.area()) {
                 const auto por = circle_porosity(mc, now.x.data(), now.y.data(), now.r.data(), now.size());

@@ -263,14 +263,13 @@ private:
 
     template <std::size_t N>
     static void write_rows(const std::string& path, const char* header, const std::vector<std::array<double, N>>& rows) {
-        auto out = fmt::output_file(path + ".tmp");
-        out.print("{}\n", header);
+        std::string text = fmt::format("{}\n", header);
+        auto out = std::back_inserter(text);
         for (const auto& row : rows) {
-            for (std::size_t k = 0; k < N; ++k) out.print("{}{:.17g}", k ? "," : "", row[k]);
-            out.print("\n");
+            for (std::size_t k = 0; k < N; ++k) fmt::format_to(out, "{}{:.17g}", k ? "," : "", row[k]);
+            text += '\n';
         }
-        out.close();
-        std::filesystem::rename(path + ".tmp", path);
+        io::write_file_atomically(path, text);
     }
 
     void write_snapshot(const specimen_snapshot& s) {
