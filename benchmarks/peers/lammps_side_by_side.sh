@@ -13,7 +13,7 @@
 #      benchmarks/results/ (ignored by git);
 #   4. converts it to a LAMMPS data file: atom_style sphere, 2d, z = 0, per-atom density chosen so
 #      that LAMMPS's sphere mass 4/3 pi r^3 rho_l equals mhbs's disc mass per unit thickness
-#      rho pi r^2 (rho_l = 0.75 rho / r, rho = 2600 kg/m3); the script checks the total mass;
+#      rho pi r^2 (rho_l = 0.75 rho / r, rho = 2600 kg/m3); the script prints both total masses;
 #   5. runs, interleaved, REPEATS times:
 #        LAMMPS gran/hooke/history 6e8 4e8 0 0 0.5 0          (frictional, 1 core)
 #        mhbs frictional_scene                                (1 and 2 threads)

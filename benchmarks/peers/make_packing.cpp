@@ -128,8 +128,9 @@ int main(int argc, char** argv) {
         }
     }
     mhbs::io::write_packing(argv[1], out);
-    fmt::print("wrote {} discs to {} in {:.1f} s: box {:.4f} x {:.4f} m, void ratio {:.4f}, max overlap {:.3g} r_mean\n",
-               spec.discs.size(), argv[1], s, spec.discs.box_x1 - spec.discs.box_x0,
-               spec.discs.box_y1 - spec.discs.box_y0, spec.void_ratio, spec.max_overlap);
+    // The box written (pressed walls when a pressure was given); void ratio and overlap are the generator's.
+    fmt::print("wrote {} discs to {} ({:.1f} s to generate): box {:.4f} x {:.4f} m; generated void ratio {:.4f}, "
+               "max overlap {:.3g} r_mean\n",
+               out.size(), argv[1], s, out.box_x1 - out.box_x0, out.box_y1 - out.box_y0, spec.void_ratio, spec.max_overlap);
     return 0;
 }

@@ -359,9 +359,13 @@ int precision(const std::string& name, long steps, long stride) {
                 const double drift = std::abs(last[m] / double(n_last[m]) - first[m] / double(n_first[m]));
                 fmt::print("precision,{},{},0,0,0.8,{},{},,,{:.3e},{:.3e},{:.3e},,E0 {:.6g} J; peak kinetic {:.4g} J; dt {:.5g} s; "
                            "{} touching rows{}\n",
-                           name, n, k + 1, contacts_constant ? "bounded" : "bounded (contact set changed)", drift / e0,
+                           name, n, k + 1,
+                           !std::isfinite(max_dev) ? "unbounded"
+                           : contacts_constant     ? "bounded"
+                                                   : "bounded (contact set changed)",
+                           drift / e0,
                            max_dev / e0, drift / ke_peak, e0, ke_peak, dt, touching0,
-                           contacts_constant ? ", constant" : "");
+                           contacts_constant ? "; constant" : "");
                 ++next_mark;
             }
         }
@@ -371,7 +375,7 @@ int precision(const std::string& name, long steps, long stride) {
         const auto t0 = std::chrono::steady_clock::now();
         sim.run(steps);
         const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        fmt::print("precision_time,{},{},0,0,0.8,{},timed,,,,,,{:.3f},{:.4g} particle-steps/s, 1 thread\n", name,
+        fmt::print("precision_time,{},{},0,0,0.8,{},timed,,,,,,{:.3f},{:.4g} particle-steps/s; 1 thread\n", name,
                    sim.particles().size(), steps, sec, double(sim.particles().size()) * double(steps) / sec);
     }
     return 0;
