@@ -34,6 +34,9 @@ arguments make_arguments() {
             {"void-ratio", "e", "target planar void ratio (0.19-1; default 0.27)", false},
             {"strain-rate", "1/s", "axial strain rate of the shear stage (default 0.25; the source used 8.33e-4)", false},
             {"max-strain", "eps", "axial strain at which shearing stops (default 0.15)", false},
+            {"consolidation-rate", "1/s",
+             "largest platen strain rate while consolidating (default twice --strain-rate; fix it to keep one "
+             "specimen across a rate study)", false},
             {"sample-strain", "eps", "axial strain between history rows (default 1e-4)", false},
             {"frame-strain", "eps",
              "axial strain between frames of vtk/particles.pvd and frames/ (default 0.005; 0: none)", false},
@@ -83,6 +86,7 @@ mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
     s.confining = a.number("confining", 1.0e6);
     s.strain_rate = a.number("strain-rate", p.strain_rate);
     s.max_strain = a.number("max-strain", 0.15);
+    s.consolidation_rate = a.number("consolidation-rate", 2.0 * s.strain_rate);
     s.sample_strain = a.number("sample-strain", 1.0e-4);
     s.bonds = !a.has("no-bonds");
     s.l_cr = a.number("lcr", 6.0e-4);

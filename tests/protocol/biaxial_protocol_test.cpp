@@ -109,6 +109,21 @@ TEST_CASE("an unreachable void ratio is refused before any work", "[protocol][sp
     CHECK_THROWS_WITH(mhbs::specimen::generate_specimen(s), Catch::Matchers::Contains("specimen.void_ratio"));
 }
 
+TEST_CASE("loading rates out of range are refused, naming the parameter and its range", "[protocol][errors]") {
+    using Catch::Matchers::Contains;
+    biaxial_settings s;
+    s.validate();
+    s.consolidation_rate = 0.5;  // a fixed platen speed limit, the same specimen at every shear rate
+    s.validate();
+    s.consolidation_rate = -0.1;
+    CHECK_THROWS_WITH(s.validate(), Contains("consolidation_rate") && Contains("[0, 100] 1/s"));
+    s.consolidation_rate = std::nan("");
+    CHECK_THROWS_WITH(s.validate(), Contains("consolidation_rate"));
+    s.consolidation_rate = 0;
+    s.strain_rate = 0;
+    CHECK_THROWS_WITH(s.validate(), Contains("strain_rate"));
+}
+
 TEST_CASE("consolidation brings platens and membranes to sigma_3", "[protocol][consolidation]") {
     const auto& r = run(274, 10e6, true);
     // The servo holds the mean platen stress; the membranes apply sigma_3 by construction (their

@@ -73,7 +73,7 @@ struct biaxial_settings {
         require_non_negative("membrane_spring", membrane_spring);
         require_in_open("consolidation_tolerance", consolidation_tolerance, 0.0, 1.0);
         require_in_open("unbalanced_tolerance", unbalanced_tolerance, 0.0, 1.0);
-        require_non_negative("consolidation_rate", consolidation_rate);
+        require_in_closed("consolidation_rate", consolidation_rate, 0.0, 100.0, " 1/s");
         require_positive("consolidation_max_steps", double(consolidation_max_steps));
         require_in_closed("threads", threads, 0, 1024);
     }
