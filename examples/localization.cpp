@@ -246,9 +246,14 @@ int main(int argc, char** argv) {
         const double radius = args.number("circle-radius", 3 * d50);
         if (!bonds_ok['O'])
             notes.push_back("no broken_bonds_<S>.csv in the folder: the bond breakage criterion is skipped");
-        notes.push_back(
-            "stress field from contacts_<S>.csv: normal forces only (no shear forces are saved), so the tensor is that of "
-            "the normal forces; the stress criterion reads its principal direction");
+        const bool all_with_shear = std::all_of(states.begin(), states.end(), [&](const auto& s) {
+            return m::contact_forces_have_shear(in, s.name);
+        });
+        notes.push_back(all_with_shear
+                            ? "stress field from contacts_<S>.csv: normal and shear contact forces (spec section 9); the "
+                              "stress criterion reads the principal direction of its symmetric part"
+                            : "stress field from contacts_<S>.csv: this folder predates the saved shear forces, so the tensor "
+                              "is that of the normal forces alone; the stress criterion reads its principal direction");
         notes.push_back("APR field: pure rotation over the interval (Omega of the interval, rad), from rotation and "
                         "branch-angle increments between the saved states on the geometric contacts of the later state");
         notes.push_back("deformation: displacement since the reference state averaged per circle, engineering shear "
@@ -283,8 +288,8 @@ int main(int argc, char** argv) {
             const auto grid = m::localization_grid(outline, grid_size ? grid_size->first : 0,
                                                    grid_size ? grid_size->second : 0, d50, radius);
             const auto pairs = m::geometric_contacts(now);
-            bool forces_ok = false;
-            const auto forces = m::read_contact_forces(in, S, &forces_ok);
+            bool forces_ok = false, forces_with_shear = false;
+            const auto forces = m::read_contact_forces(in, S, &forces_ok, &forces_with_shear);
 
             std::vector<char> refs{'O'};
             if (states[si - 1].name != 'O') refs.push_back(states[si - 1].name);
@@ -328,7 +333,7 @@ int main(int argc, char** argv) {
                     if (c == m::band_criterion::stress)
                         cj.integer("contacts", (long long)src.contacts_matched)
                             .integer("contacts_unmatched", (long long)src.contacts_unmatched)
-                            .string("note", "normal forces only");
+                            .string("note", forces_with_shear ? "normal and shear forces" : "normal forces only");
                     std::string line;
                     for (std::size_t b = 0; b < an.bands.size(); ++b) {
                         cj.object(fmt::format("band_{}", b + 1), band_json(an.bands[b]));
@@ -405,7 +410,9 @@ int main(int argc, char** argv) {
                             m::colour_scale::sequential, bands_of(m::band_criterion::bond_breakage));
                     if (per.count(m::band_criterion::stress)) {
                         m::field_picture p;
-                        p.title = fmt::format("Principal stresses (normal forces), state {} ({:.2f} %)", S, 100 * states[si].eps_a);
+                        p.title = fmt::format("Principal stresses ({}), state {} ({:.2f} %)",
+                                              forces_with_shear ? "contact forces" : "normal forces only", S,
+                                              100 * states[si].eps_a);
                         p.discs = discs;
                         p.bands = bands_of(m::band_criterion::stress);
                         const std::string svg = fmt::format("{}/{}_stress_crosses.svg", out, tag);

@@ -20,6 +20,7 @@
 
 #include "mhbs/io/vtk.hpp"
 #include "mhbs/measure/band_evolution.hpp"
+#include "mhbs/measure/result_folder.hpp"
 #include "mhbs/protocol/biaxial_output.hpp"
 
 namespace {
@@ -346,6 +347,15 @@ TEST_CASE("biaxial output writes VTK at named states and a frame series indexed 
         CHECK(std::stod(sets[k].attributes.at("timestep")) == eps[k]);
     }
     CHECK(parse_file(vtk + "/states.pvd").child("Collection").children.size() == 2);  // O, C
+
+    // The state's contact file carries the full contact force (fn and fs), read back by localization.
+    bool with_shear = false;
+    const auto contacts = mhbs::measure::read_contact_forces(dir.path.string(), 'C', nullptr, &with_shear);
+    CHECK(with_shear);
+    REQUIRE(contacts.size() == 1);
+    CHECK(contacts[0].fn == 10.0);
+    CHECK(contacts[0].fs == -2.5);
+    CHECK(contacts[0].xj == 0.015 + 3e-4);
 
     // Frame 2's files: four discs with the mosaic id, one contact with fn and fs, two bonds.
     const auto p2 = parse_file(vtk + "/particles_0002.vtp").child("PolyData").child("Piece");

@@ -79,6 +79,8 @@ TEST_CASE("state files round-trip; a malformed file is an error naming it", "[me
         b << "x,y,mode\n0.1,0.2,3\n";
         std::ofstream c(dir + "/contacts_O.csv");
         c << "x_i,y_i,x_j,y_j,fn\n0.5,0.25,1,2,-7.5\n";
+        std::ofstream cs(dir + "/contacts_B.csv");
+        cs << "x_i,y_i,x_j,y_j,fn,fs\n0.5,0.25,1,2,-7.5,2.25\n";
         std::ofstream bad(dir + "/particles_A.csv");
         bad << "x,y,r,rotation\n1,2,3\n";
     }
@@ -96,9 +98,20 @@ TEST_CASE("state files round-trip; a malformed file is an error naming it", "[me
     const auto none = m::read_broken_bonds(dir, 'E', &ok);
     CHECK_FALSE(ok);
     CHECK(none.empty());
-    const auto c = m::read_contact_forces(dir, 'O', &ok);
+    bool shear = true;
+    const auto c = m::read_contact_forces(dir, 'O', &ok, &shear);
     REQUIRE(c.size() == 1);
     CHECK(c[0].fn == -7.5);
+    CHECK(c[0].fs == 0);  // a folder from before the shear force was saved
+    CHECK_FALSE(shear);
+    const auto cs = m::read_contact_forces(dir, 'B', &ok, &shear);
+    REQUIRE(cs.size() == 1);
+    CHECK(shear);
+    CHECK(cs[0].fn == -7.5);
+    CHECK(cs[0].fs == 2.25);
+    CHECK(m::contact_forces_have_shear(dir, 'B'));
+    CHECK_FALSE(m::contact_forces_have_shear(dir, 'O'));
+    CHECK_FALSE(m::contact_forces_have_shear(dir, 'E'));  // no file
     CHECK_THROWS_AS(m::read_disc_state(dir, 'A'), mhbs::invalid_parameter);
 }
 
@@ -188,4 +201,38 @@ TEST_CASE("bond breakage counts the failures after the reference state", "[measu
     const auto c = g.circle(g.index(2, 4));  // centre (0.05, 0.09)
     REQUIRE(c.contains(0.05, 0.1));
     CHECK(f.breakage_density[g.index(2, 4)] == Approx(2 / c.area()));
+}
+
+TEST_CASE("the stress field takes the shear contact forces into account", "[measure][localization]") {
+    // Square lattice of touching discs (radius r, spacing 2r), every contact pressed with fn = F,
+    // the horizontal ones also carrying a shear force fs = T. Per disc whose centre is in the circle
+    // (spec section 9, compression positive: sigma = -(1 - n) / sum A_p * sum (x_c - x_p) (x) F):
+    //   horizontal contacts: branch +-r e_x, force on the disc -+F e_x +- T e_y (force on i is
+    //     -fn n + fs t with n = e_x, t = e_y; j receives the opposite)   -> sum_xx = -2 r F, sum_xy = +2 r T
+    //   vertical contacts: branch +-r e_y, force -+F e_y (fs = 0)        -> sum_yy = -2 r F
+    // so sigma_xx = sigma_yy = c 2 r F and sigma_xy = -c 2 r T, sigma_yx = 0, with c the circle's
+    // (1 - n) / sum A_p (about 1 / (4 r^2) per disc: sigma_xx ~ F / 2r). The stored symmetric part is
+    // sigma_xy = -(T / 2F) sigma_xx exactly, whatever c; with sigma_xx = sigma_yy, sigma_1 lies at -45 deg.
+    const double r = 0.005, F = 1000.0, T = 300.0;
+    const auto s = lattice(20, r);
+    const auto o = m::outline_of(s, 2 * r);
+    const auto g = m::localization_grid(o, 10, 20, 0, 0.04);
+    const auto pairs = m::geometric_contacts(s);
+    std::vector<m::contact_force> forces;
+    for (const auto& p : pairs) {
+        const bool horizontal = s.y[p[0]] == s.y[p[1]];
+        forces.push_back({s.x[p[0]], s.y[p[0]], s.x[p[1]], s.y[p[1]], F, horizontal ? T : 0.0});
+    }
+    m::localization_sources src;
+    const auto f = m::localization_fields(g, s, s, o, pairs, nullptr, nullptr, &forces, src);
+    REQUIRE(src.contacts_matched == pairs.size());
+    const auto k = g.index(5, 10);
+    CHECK(f.sigma_xx[k] == Approx(F / (2 * r)).epsilon(0.05));
+    CHECK(f.sigma_yy[k] == Approx(f.sigma_xx[k]).epsilon(1e-12));
+    CHECK(f.sigma_xy[k] == Approx(-T / (2 * F) * f.sigma_xx[k]).epsilon(1e-12));
+    CHECK(f.angle_deg[k] == Approx(-45.0).margin(1e-9));
+    // Without the shear forces the same contacts give an isotropic tensor.
+    for (auto& c : forces) c.fs = 0;
+    const auto fn_only = m::localization_fields(g, s, s, o, pairs, nullptr, nullptr, &forces, src);
+    CHECK(std::abs(fn_only.sigma_xy[k]) < 1e-9 * fn_only.sigma_xx[k]);
 }

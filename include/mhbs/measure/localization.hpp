@@ -3,7 +3,7 @@
 // bands each criterion finds (shear_band.hpp) and their average.
 //
 // What saved states allow (positions, radii, accumulated rotations; broken-bond midpoints; contact
-// normal forces), and how each field is made from them:
+// normal and shear forces), and how each field is made from them:
 //   - void ratio at the later state, with the circle's area clipped to the specimen outline, so
 //     circles that reach past the membranes or platens still measure the material (n = 1 - A_s /
 //     |circle ∩ specimen|; cells less than half inside are left empty);
@@ -15,9 +15,9 @@
 //   - bond breakage density: failures between the two states. Each state's broken-bond file lists
 //     every failure since bonding in the order it happened, so the failures after the reference are
 //     the rows past the reference file's count;
-//   - average stress from the contact normal forces of the later state (the files carry no shear
-//     forces, so the tensor is that of the normal forces alone; its principal direction is what the
-//     stress criterion reads) -> stress criterion |angle of sigma_1 - mean|.
+//   - average stress from the contact forces of the later state (normal and shear; result folders
+//     written before the shear force was saved give the tensor of the normal forces alone); its
+//     principal direction is what the stress criterion reads -> stress criterion |angle of sigma_1 - mean|.
 //
 // Cold path: plain data, non-template inline functions.
 #pragma once
@@ -176,9 +176,10 @@ struct localization_sources {
     std::size_t broken_bonds = 0;  // failures between the two states
 };
 
-/// Average stress per circle from contact normal forces (compression > 0): contacts are matched to
-/// discs by their exact centre coordinates (both files print the same doubles with 17 digits).
-inline void add_normal_force_stress(field_set& f, const disc_state& s, const specimen_outline& outline,
+/// Average stress per circle from contact forces (compression > 0; force on i = -fn n + fs t):
+/// contacts are matched to discs by their exact centre coordinates (both files print the same
+/// doubles with 17 digits).
+inline void add_contact_force_stress(field_set& f, const disc_state& s, const specimen_outline& outline,
                                     const std::vector<contact_force>& forces, localization_sources& src) {
     struct key_hash {
         std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& k) const noexcept {
@@ -196,7 +197,7 @@ inline void add_normal_force_stress(field_set& f, const disc_state& s, const spe
     for (std::size_t k = 0; k < s.size(); ++k) index[key(s.x[k], s.y[k])] = std::uint32_t(k);
     struct matched {
         std::uint32_t i, j;
-        double fn;
+        double fn, fs;
     };
     std::vector<matched> m;
     for (const auto& c : forces) {
@@ -205,7 +206,7 @@ inline void add_normal_force_stress(field_set& f, const disc_state& s, const spe
             ++src.contacts_unmatched;
             continue;
         }
-        m.push_back({a->second, b->second, c.fn});
+        m.push_back({a->second, b->second, c.fn, c.fs});
     }
     src.contacts_matched = m.size();
     for (std::size_t k = 0; k < f.grid.size(); ++k) {
@@ -219,8 +220,10 @@ inline void add_normal_force_stress(field_set& f, const disc_state& s, const spe
             if (!i_in && !j_in) continue;
             const double dx = s.x[c.j] - s.x[c.i], dy = s.y[c.j] - s.y[c.i], d = std::hypot(dx, dy);
             if (!(d > 0)) continue;
-            // Force on i: a compressive normal force pushes i away from j.
-            detail::add_contact_dyad(sum, dx, dy, s.r[c.i], s.r[c.j], -c.fn * dx / d, -c.fn * dy / d, i_in, j_in);
+            // Force on i: a compressive normal force pushes i away from j; fs acts along t = (-n_y, n_x).
+            const double nx = dx / d, ny = dy / d;
+            detail::add_contact_dyad(sum, dx, dy, s.r[c.i], s.r[c.j], -c.fn * nx - c.fs * ny, -c.fn * ny + c.fs * nx,
+                                     i_in, j_in);
             ends += std::size_t(i_in) + std::size_t(j_in);
         }
         const double inside = outline.inside_area(circle);
@@ -271,7 +274,7 @@ inline void add_normal_force_stress(field_set& f, const disc_state& s, const spe
         add_bond_breakage(f, mid);
     }
     if (forces && !forces->empty()) {
-        add_normal_force_stress(f, now, outline, *forces, src);
+        add_contact_force_stress(f, now, outline, *forces, src);
         src.stress = src.contacts_matched > 0;
     }
     // Cells less than half inside the specimen carry no field values (their circle samples too few

@@ -44,8 +44,10 @@ struct broken_bond {
 };
 
 /// A force-carrying contact: disc centres and normal force (compression > 0).
+/// A force-carrying contact by the centres of its discs: force on i = -fn n + fs t, n from i to j,
+/// t = (-n_y, n_x). Files written before the shear force was saved have no fs column (fs = 0).
 struct contact_force {
-    double xi = 0, yi = 0, xj = 0, yj = 0, fn = 0;
+    double xi = 0, yi = 0, xj = 0, yj = 0, fn = 0, fs = 0;
 };
 
 namespace detail {
@@ -58,6 +60,21 @@ namespace detail {
     return s.str();
 }
 
+[[nodiscard]] inline std::string joined(const std::vector<std::string>& columns) {
+    std::string s;
+    for (std::size_t k = 0; k < columns.size(); ++k) s += (k ? "," : "") + columns[k];
+    return s;
+}
+
+/// Whether the header line of `path` is exactly `columns`.
+[[nodiscard]] inline bool has_header(const std::string& path, const std::vector<std::string>& columns) {
+    std::ifstream in(path);
+    std::string line;
+    if (!in || !std::getline(in, line)) return false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return line == joined(columns);
+}
+
 /// Rows of numbers of a CSV file with a header line of `columns` names (checked). Empty lines
 /// are skipped; a short or malformed row is an error naming the file and line.
 [[nodiscard]] inline std::vector<std::vector<double>> read_numeric_csv(const std::string& path,
@@ -67,8 +84,7 @@ namespace detail {
     std::string line;
     if (!std::getline(in, line)) throw invalid_parameter("result file", fmt::format("'{}' is empty", path));
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::string expected;
-    for (std::size_t k = 0; k < columns.size(); ++k) expected += (k ? "," : "") + columns[k];
+    const std::string expected = joined(columns);
     if (line.rfind(expected, 0) != 0)
         throw invalid_parameter("result file", fmt::format("'{}' has header '{}', expected '{}'", path, line, expected));
     std::vector<std::vector<double>> rows;
@@ -130,16 +146,29 @@ namespace detail {
     return out;
 }
 
-/// Contacts with a normal force at a state; empty when the file is missing.
+/// Whether a state's contacts file has the shear force column (files written before it was saved
+/// have the normal force only); false when the file is missing.
+[[nodiscard]] inline bool contact_forces_have_shear(const std::string& dir, char state) {
+    return detail::has_header(state_file(dir, "contacts", state), {"x_i", "y_i", "x_j", "y_j", "fn", "fs"});
+}
+
+/// Force-carrying contacts at a state; empty when the file is missing. `with_shear` tells whether
+/// the file has the shear force column (older result folders have the normal force only).
 [[nodiscard]] inline std::vector<contact_force> read_contact_forces(const std::string& dir, char state,
-                                                                    bool* available = nullptr) {
+                                                                    bool* available = nullptr,
+                                                                    bool* with_shear = nullptr) {
     const std::string path = state_file(dir, "contacts", state);
     const bool ok = std::filesystem::exists(path);
     if (available) *available = ok;
+    if (with_shear) *with_shear = false;
     std::vector<contact_force> out;
     if (!ok) return out;
-    for (const auto& row : detail::read_numeric_csv(path, {"x_i", "y_i", "x_j", "y_j", "fn"}))
-        out.push_back({row[0], row[1], row[2], row[3], row[4]});
+    const bool shear = contact_forces_have_shear(dir, state);
+    if (with_shear) *with_shear = shear;
+    std::vector<std::string> columns{"x_i", "y_i", "x_j", "y_j", "fn"};
+    if (shear) columns.push_back("fs");
+    for (const auto& row : detail::read_numeric_csv(path, columns))
+        out.push_back({row[0], row[1], row[2], row[3], row[4], shear ? row[5] : 0.0});
     return out;
 }
 

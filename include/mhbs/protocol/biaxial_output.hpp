@@ -2,7 +2,7 @@
 //   history.csv   one row per sample interval, flushed at once (deterministic: no wall-clock in it)
 //   timing.csv    wall-clock seconds per row (separate, since it differs run to run)
 //   particles_<S>.csv  disc state at the named states; broken_bonds_<S>.csv (midpoint, mode 1-4)
-//                      and contacts_<S>.csv (centres of the pair, normal force) with it
+//                      and contacts_<S>.csv (centres of the pair, normal and shear force) with it
 //   summary.json  written (atomically) at the end
 //   vtk/particles_<S>.vtp, contacts_<S>.vtp, bonds_<S>.vtp  ParaView files of each named state,
 //                      indexed by vtk/states.pvd (timestep = eps_a)
@@ -272,12 +272,24 @@ private:
         io::write_file_atomically(path, text);
     }
 
+    /// Centres of each force-carrying pair with its normal and shear force: the full contact force,
+    /// which the average stress of spec section 9 needs (force on i = -fn n + fs t, t = (-n_y, n_x)).
+    static std::vector<std::array<double, 6>> contact_rows(const specimen_snapshot& s) {
+        std::vector<std::array<double, 6>> rows;
+        rows.reserve(s.contact_pairs.size());
+        for (std::size_t k = 0; k < s.contact_pairs.size(); ++k) {
+            const auto [i, j] = s.contact_pairs[k];
+            rows.push_back({s.x[i], s.y[i], s.x[j], s.y[j], s.contact_forces[k][0], s.contact_forces[k][1]});
+        }
+        return rows;
+    }
+
     void write_snapshot(const specimen_snapshot& s) {
         write_particles_csv(fmt::format("{}/particles_{}.csv", dir_, s.state), s);
         write_vtk(s, std::string(1, s.state));
         states_pvd_.add(s.eps_a, fmt::format("particles_{}.vtp", s.state));
         write_rows(fmt::format("{}/broken_bonds_{}.csv", dir_, s.state), "x,y,mode", s.broken_bonds);
-        write_rows(fmt::format("{}/contacts_{}.csv", dir_, s.state), "x_i,y_i,x_j,y_j,fn", s.forces);
+        write_rows(fmt::format("{}/contacts_{}.csv", dir_, s.state), "x_i,y_i,x_j,y_j,fn,fs", contact_rows(s));
         if (pictures_ && picture_states_.find(s.state) != std::string::npos) pictures_(s, dir_);
     }
 };
