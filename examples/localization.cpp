@@ -402,6 +402,22 @@ int main(int argc, char** argv) {
                     m::colour_scale::sequential, bands_of(m::band_criterion::deformation));
                 map(f.field(f.apr), "apr", "Pure rotation (APR over the interval), " + when, "rad",
                     m::colour_scale::diverging, bands_of(m::band_criterion::apr));
+                {
+                    // Particle velocity as displacement over the interval (spec section 9), one arrow
+                    // per circle of a coarser grid (cells of 4 D50) so the arrows can be read.
+                    const auto coarse = m::localization_grid(outline, 0, 0, 4 * d50, 2 * d50);
+                    m::localization_sources unused;
+                    const auto cf = m::localization_fields(coarse, ref, now, outline, pairs, nullptr, nullptr, nullptr, unused);
+                    m::field_picture p;
+                    p.title = "Displacement (mean per circle), " + when;
+                    p.unit = "m over the interval";
+                    p.discs = discs;
+                    p.bands = bands_of(m::band_criterion::deformation);
+                    const std::string svg = fmt::format("{}/{}_velocity.svg", out, tag);
+                    m::write_velocity_arrows_svg(cf, p, svg);
+                    to_png(svg);
+                    files.push_back(fmt::format("{}_velocity.svg", tag));
+                }
                 if (R == 'O') {
                     map(f.field(f.void_ratio), "void_ratio", fmt::format("Void ratio, state {} ({:.2f} %)", S, 100 * states[si].eps_a),
                         "e", m::colour_scale::sequential, bands_of(m::band_criterion::deformation));
