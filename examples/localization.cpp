@@ -29,6 +29,7 @@
 #include "mhbs/io/png.hpp"
 #include "mhbs/io/specimen_picture.hpp"
 #include "mhbs/measure/band_evolution.hpp"
+#include "mhbs/measure/band_profile.hpp"
 #include "mhbs/measure/field_pictures.hpp"
 #include "mhbs/measure/localization.hpp"
 #include "mhbs/measure/result_folder.hpp"
@@ -376,6 +377,17 @@ int main(int argc, char** argv) {
                             band_since_o[S] = per[c].bands;
                             break;
                         }
+                }
+                // Every field across each deformation band: how the band differs from its sides.
+                if (per.count(m::band_criterion::deformation)) {
+                    const auto& bands = per[m::band_criterion::deformation].bands;
+                    for (std::size_t b = 0; b < bands.size(); ++b) {
+                        const auto profile = m::band_profile(f, &fields.at(m::band_criterion::deformation), bands[b], d50,
+                                                             20 * d50);
+                        const std::string name = fmt::format("profile_{}_band{}.csv", tag, b + 1);
+                        m::write_band_profile_csv(profile, d50, fmt::format("{}/{}", out, name));
+                        files.push_back(name);
+                    }
                 }
 
                 // Pictures.

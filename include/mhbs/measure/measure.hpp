@@ -2,6 +2,7 @@
 #pragma once
 
 #include "mhbs/measure/average_stress.hpp"
+#include "mhbs/measure/band_profile.hpp"
 #include "mhbs/measure/circle_porosity.hpp"
 #include "mhbs/measure/concepts.hpp"
 #include "mhbs/measure/coordination.hpp"
