@@ -23,9 +23,9 @@ arguments make_arguments() {
     return arguments(
         "biaxial",
         "Biaxial test of a methane-hydrate-bonded DEM specimen (mhbs). Defaults: 1,500 discs (about 205 x 410 mm),\n"
-        "274 K, 10 MPa water pressure, 1 MPa confining, strain rate 0.25 1/s (docs/speed-accuracy.md: the bonded peak\n"
-        "is within about 20 % of slower runs; 1 1/s overestimates it by ~90 %),\n"
-        "sheared to 15 % axial strain.",
+        "274 K, 10 MPa water pressure, 1 MPa confining, strain rate 0.25 1/s, sheared to 15 % axial strain. The default\n"
+        "rate is a fast-loading test: its bonded peak is 89 % above that at 0.015625 1/s, 0.0625 1/s is within about\n"
+        "20 % (docs/speed-accuracy.md); a specimen twice as high needs half the rate.",
         {
             {"temperature", "K", "temperature T (200-330 K; default 274)", false},
             {"water-pressure", "Pa", "pore water pressure sigma_w (0-100e6 Pa; default 10e6)", false},
