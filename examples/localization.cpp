@@ -396,6 +396,13 @@ int main(int argc, char** argv) {
                     auto it = per.find(c);
                     return it == per.end() ? std::vector<m::band>{} : it->second.bands;
                 };
+                // Writes <tag>_<kind>.svg with `write(path)`, its PNG, and lists it.
+                auto save = [&](const std::string& kind, const auto& write) {
+                    const std::string svg = fmt::format("{}/{}_{}.svg", out, tag, kind);
+                    write(svg);
+                    to_png(svg);
+                    files.push_back(fmt::format("{}_{}.svg", tag, kind));
+                };
                 auto map = [&](const m::scalar_field& field, const std::string& kind, const std::string& title,
                                const std::string& unit, m::colour_scale scale, std::vector<m::band> bands) {
                     m::field_picture p;
@@ -404,10 +411,7 @@ int main(int argc, char** argv) {
                     p.scale = scale;
                     p.discs = discs;
                     p.bands = std::move(bands);
-                    const std::string svg = fmt::format("{}/{}_{}.svg", out, tag, kind);
-                    m::write_field_map_svg(field, p, svg);
-                    to_png(svg);
-                    files.push_back(fmt::format("{}_{}.svg", tag, kind));
+                    save(kind, [&](const std::string& svg) { m::write_field_map_svg(field, p, svg); });
                 };
                 const std::string when = fmt::format("state {} ({:.2f} %) since {}", S, 100 * states[si].eps_a, R);
                 map(fields.at(m::band_criterion::deformation), "shear_strain", "Shear strain, " + when, "gamma",
@@ -425,10 +429,7 @@ int main(int argc, char** argv) {
                     p.unit = "m over the interval";
                     p.discs = discs;
                     p.bands = bands_of(m::band_criterion::deformation);
-                    const std::string svg = fmt::format("{}/{}_velocity.svg", out, tag);
-                    m::write_velocity_arrows_svg(cf, p, svg);
-                    to_png(svg);
-                    files.push_back(fmt::format("{}_velocity.svg", tag));
+                    save("velocity", [&](const std::string& svg) { m::write_velocity_arrows_svg(cf, p, svg); });
                 }
                 if (R == 'O') {
                     map(f.field(f.void_ratio), "void_ratio", fmt::format("Void ratio, state {} ({:.2f} %)", S, 100 * states[si].eps_a),
@@ -443,10 +444,7 @@ int main(int argc, char** argv) {
                                               100 * states[si].eps_a);
                         p.discs = discs;
                         p.bands = bands_of(m::band_criterion::stress);
-                        const std::string svg = fmt::format("{}/{}_stress_crosses.svg", out, tag);
-                        m::write_stress_crosses_svg(f, p, svg);
-                        to_png(svg);
-                        files.push_back(fmt::format("{}_stress_crosses.svg", tag));
+                        save("stress_crosses", [&](const std::string& svg) { m::write_stress_crosses_svg(f, p, svg); });
                     }
                     // Deformation pattern: mosaic assigned at O, drawn at S, with the deformation bands.
                     mhbs::io::specimen_view v;
@@ -457,10 +455,7 @@ int main(int argc, char** argv) {
                     add_band_lines(v, bands_of(m::band_criterion::deformation));
                     v.title = fmt::format("Deformation pattern, state {} ({:.2f} %), deformation bands", S,
                                           100 * states[si].eps_a);
-                    const std::string svg = fmt::format("{}/{}_mosaic.svg", out, tag);
-                    mhbs::io::write_specimen_svg(v, svg);
-                    to_png(svg);
-                    files.push_back(fmt::format("{}_mosaic.svg", tag));
+                    save("mosaic", [&](const std::string& svg) { mhbs::io::write_specimen_svg(v, svg); });
                 }
             }
             by_state.object(std::string(1, S), state_json);
