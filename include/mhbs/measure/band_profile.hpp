@@ -46,7 +46,9 @@ struct band_profile_bin {
         const double dx = g.cx(g.ix(k)) - b.cx, dy = g.cy(g.iy(k)) - b.cy;
         const double along = dx * tx + dy * ty, across = dx * nx + dy * ny;
         if (std::abs(along) > 0.4 * b.length || std::abs(across) >= bins * bin) continue;
-        const std::size_t q = std::size_t(std::floor(across / bin) + bins);
+        const double slot = std::floor(across / bin) + bins;
+        if (slot < 0 || slot >= double(out.size())) continue;  // rounding at the outer edge
+        const std::size_t q = std::size_t(slot);
         auto& o = out[q];
         if (std::isfinite(f.void_ratio[k])) o.void_ratio += f.void_ratio[k], ++n_void[q];
         if (shear && std::isfinite(shear->value[k])) o.shear_strain += shear->value[k], ++n_shear[q];

@@ -43,7 +43,6 @@ struct broken_bond {
     int mode = 0;
 };
 
-/// A force-carrying contact: disc centres and normal force (compression > 0).
 /// A force-carrying contact by the centres of its discs: force on i = -fn n + fs t, n from i to j,
 /// t = (-n_y, n_x). Files written before the shear force was saved have no fs column (fs = 0).
 struct contact_force {
@@ -66,13 +65,15 @@ namespace detail {
     return s;
 }
 
-/// Whether the header line of `path` is exactly `columns`.
+/// Whether the header line of `path` starts with `columns` (more columns may follow, as
+/// read_numeric_csv allows).
 [[nodiscard]] inline bool has_header(const std::string& path, const std::vector<std::string>& columns) {
     std::ifstream in(path);
     std::string line;
     if (!in || !std::getline(in, line)) return false;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    return line == joined(columns);
+    const std::string expected = joined(columns);
+    return line == expected || line.rfind(expected + ",", 0) == 0;
 }
 
 /// Rows of numbers of a CSV file with a header line of `columns` names (checked). Empty lines
