@@ -86,7 +86,7 @@ mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
     s.confining = a.number("confining", 1.0e6);
     s.strain_rate = a.number("strain-rate", p.strain_rate);
     s.max_strain = a.number("max-strain", 0.15);
-    s.consolidation_rate = a.number("consolidation-rate", 2.0 * s.strain_rate);
+    s.consolidation_rate = a.number("consolidation-rate", 0.0);  // 0: twice the shear rate
     s.sample_strain = a.number("sample-strain", 1.0e-4);
     s.bonds = !a.has("no-bonds");
     s.l_cr = a.number("lcr", 6.0e-4);
