@@ -49,7 +49,12 @@ for rate in $rates; do
             --frame-strain 0 --threads 1 --quiet --out "$dir" > "$dir.log" 2>&1 || { echo "run failed: $dir.log" >&2; exit 1; }
     fi
     s="$dir/summary.json"
-    echo "$particles,$rate,$(json_number "$s" steps),$(json_number "$s" wall_seconds),$(json_number "$s" bonds_initial),$(awk "BEGIN { printf \"%.1f\", $(json_number "$s" peak_q) / 1e3 }"),$(json_number "$s" eps_a_at_peak),$(q_at "$dir" 0.01),$(q_at "$dir" 0.0199),$(quarters "$dir" B | tr ' ' ','),$(quarters "$dir" C | tr ' ' ',')" >> "$out.tmp"
+    for state in B C; do
+        [ -f "$dir/broken_bonds_$state.csv" ] || { echo "rate_convergence: $dir has no state $state" >&2; exit 1; }
+    done
+    peak=$(json_number "$s" peak_q)
+    [ -n "$peak" ] || { echo "rate_convergence: $s has no peak_q" >&2; exit 1; }
+    echo "$particles,$rate,$(json_number "$s" steps),$(json_number "$s" wall_seconds),$(json_number "$s" bonds_initial),$(awk -v p="$peak" 'BEGIN { printf "%.1f", p / 1e3 }'),$(json_number "$s" eps_a_at_peak),$(q_at "$dir" 0.01),$(q_at "$dir" 0.02),$(quarters "$dir" B | tr ' ' ','),$(quarters "$dir" C | tr ' ' ',')" >> "$out.tmp"
 done
 mv "$out.tmp" "$out"
 column -s, -t < "$out"
