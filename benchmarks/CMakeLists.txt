@@ -13,6 +13,7 @@ endforeach()
 foreach(name IN ITEMS scaling stability)
   add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}/${name}.cpp)
   target_link_libraries(${name} PRIVATE mhbs::mhbs mhbs_own_flags)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 
 # The speed-accuracy study's compile-time knobs (float, linked cells, Verlet skin) on the biaxial

@@ -42,6 +42,7 @@
 #include <fmt/format.h>
 
 #include "mhbs/io/packing_file.hpp"
+#include "common/packing_scale.hpp"
 #include "mhbs/mhbs.hpp"
 #include "mhbs/specimen/layered_compaction.hpp"
 
@@ -52,37 +53,9 @@ using frictional_with = mhbs::simulation<mhbs::scene_config<double, mhbs::contac
                                                             mhbs::integrate::damped_leapfrog, Neighbour,
                                                             mhbs::boundary::rigid_walls>>;
 
-mhbs::packing scaled(const mhbs::packing& p, double s) {
-    mhbs::packing q = p;
-    for (std::size_t k = 0; k < q.size(); ++k) {
-        q.x[k] = p.box_x0 + s * (p.x[k] - p.box_x0);
-        q.y[k] = p.box_y0 + s * (p.y[k] - p.box_y0);
-    }
-    q.box_x1 = p.box_x0 + s * (p.box_x1 - p.box_x0);
-    q.box_y1 = p.box_y0 + s * (p.box_y1 - p.box_y0);
-    return q;
-}
-
-/// 2 x (pairs that overlap) / N of a static packing, through the library's linked-cell search.
-double static_touching(const mhbs::packing& p) {
-    mhbs::particle_store<double> store;
-    for (std::size_t k = 0; k < p.size(); ++k) store.add(p.x[k], p.y[k], p.r[k], 1.0);
-    std::vector<mhbs::particle_pair> pairs;
-    mhbs::neighbour::linked_cells::candidates(store, mhbs::boundary::rigid_walls{}, 0.0, pairs);
-    return 2.0 * double(pairs.size()) / double(p.size());
-}
-
-/// The scale of the centres that gives `target` touching contacts per disc (monotone: a smaller
-/// scale brings every pair closer).
-double scale_for(const mhbs::packing& p, double target) {
-    double lo = 0.85, hi = 1.05;  // touching(lo) >= target >= touching(hi)
-    for (int it = 0; it < 50; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        if (static_touching(scaled(p, mid)) >= target) lo = mid;
-        else hi = mid;
-    }
-    return 0.5 * (lo + hi);
-}
+using mhbs_benchmarks::scale_for;
+using mhbs_benchmarks::scaled;
+using mhbs_benchmarks::static_touching;
 
 /// (touching contacts per disc, mean overlap of the touching rows / mean radius).
 template <class Scene>

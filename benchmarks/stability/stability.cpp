@@ -43,6 +43,7 @@
 
 #include <fmt/format.h>
 
+#include "common/packing_scale.hpp"
 #include "mhbs/mhbs.hpp"
 #include "mhbs/specimen/layered_compaction.hpp"
 
@@ -55,34 +56,9 @@ template <class Integrator>
 using walled_scene = mhbs::simulation<mhbs::scene_config<double, mhbs::contact::frictional_law, Integrator,
                                                          mhbs::neighbour::verlet_list, mhbs::boundary::rigid_walls>>;
 
-mhbs::packing scaled(const mhbs::packing& p, double s) {
-    mhbs::packing q = p;
-    for (std::size_t k = 0; k < q.size(); ++k) {
-        q.x[k] = p.box_x0 + s * (p.x[k] - p.box_x0);
-        q.y[k] = p.box_y0 + s * (p.y[k] - p.box_y0);
-    }
-    q.box_x1 = p.box_x0 + s * (p.box_x1 - p.box_x0);
-    q.box_y1 = p.box_y0 + s * (p.box_y1 - p.box_y0);
-    return q;
-}
-
-double static_touching(const mhbs::packing& p) {
-    mhbs::particle_store<double> store;
-    for (std::size_t k = 0; k < p.size(); ++k) store.add(p.x[k], p.y[k], p.r[k], 1.0);
-    std::vector<mhbs::particle_pair> pairs;
-    mhbs::neighbour::linked_cells::candidates(store, mhbs::boundary::rigid_walls{}, 0.0, pairs);
-    return 2.0 * double(pairs.size()) / double(p.size());
-}
-
-double scale_for(const mhbs::packing& p, double target) {
-    double lo = 0.85, hi = 1.05;  // touching(lo) >= target >= touching(hi)
-    for (int it = 0; it < 50; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        if (static_touching(scaled(p, mid)) >= target) lo = mid;
-        else hi = mid;
-    }
-    return 0.5 * (lo + hi);
-}
+using mhbs_benchmarks::scale_for;
+using mhbs_benchmarks::scaled;
+using mhbs_benchmarks::static_touching;
 
 mhbs::boundary::rigid_walls walls_of(const mhbs::packing& p, double kn) {
     return mhbs::boundary::rigid_walls::box(p.box_x0, p.box_y0, p.box_x1, p.box_y1, kn);
