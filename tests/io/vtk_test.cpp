@@ -303,7 +303,6 @@ mhbs::protocol::specimen_snapshot small_snapshot(char state, double eps, double 
     s.w = {0.5, 0, 0, 0};
     s.bottom = 0;
     s.top = 0.02;
-    s.forces = {{s.x[0], s.y[0], s.x[1], s.y[1], 10.0}};
     s.contact_pairs = {{0, 1}};
     s.contact_forces = {{10.0, -2.5}};
     s.bond_pairs = {{0, 2}, {1, 3}};

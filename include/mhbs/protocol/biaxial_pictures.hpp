@@ -31,7 +31,7 @@ inline void write_specimen_picture(const specimen_snapshot& s, const std::vector
     v.segments = {{xl - pad, s.bottom, xr + pad, s.bottom}, {xl - pad, s.top, xr + pad, s.top}};
     v.polylines = {s.left_chain, s.right_chain};
     v.marks = s.broken_bonds;
-    if (with_forces) v.force_lines = s.forces;
+    if (with_forces) v.force_lines = s.normal_force_lines();
     v.title = fmt::format("state {}: axial strain {:.2f} %, {} bonds intact, {} broken", s.state, 100 * s.eps_a,
                           s.bonds_intact, s.broken_bonds.size());
     const std::string svg = fmt::format("{}/specimen_{}{}.svg", directory, s.state, with_forces ? "_forces" : "");

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -16,7 +17,6 @@ struct specimen_snapshot {
     std::vector<std::array<double, 2>> left_chain, right_chain;
     double bottom = 0, top = 0;
     std::vector<std::array<double, 3>> broken_bonds;  // midpoint x, y and failure mode 1-4
-    std::vector<std::array<double, 5>> forces;        // x_i, y_i, x_j, y_j, normal force (compression > 0)
     std::int64_t bonds_intact = 0;
     // For the VTK files (io/vtk.hpp): velocities and spins; force-carrying contacts by disc pair with
     // fn (compression > 0) and fs; every bond formed by disc pair, mode 0 while intact, else the
@@ -26,6 +26,17 @@ struct specimen_snapshot {
     std::vector<std::array<double, 2>> contact_forces;
     std::vector<std::array<std::uint32_t, 2>> bond_pairs;
     std::vector<std::uint8_t> bond_modes;
+
+    /// x_i, y_i, x_j, y_j, fn of the contacts with a normal force (compression > 0), for force chains.
+    [[nodiscard]] std::vector<std::array<double, 5>> normal_force_lines() const {
+        std::vector<std::array<double, 5>> lines;
+        for (std::size_t k = 0; k < contact_pairs.size(); ++k)
+            if (contact_forces[k][0] != 0.0) {
+                const auto [i, j] = contact_pairs[k];
+                lines.push_back({x[i], y[i], x[j], y[j], contact_forces[k][0]});
+            }
+        return lines;
+    }
 };
 
 template <class Simulation>
@@ -51,8 +62,6 @@ specimen_snapshot take_snapshot(char state, const Simulation& sim, double eps_a)
     for (const auto& e : sim.bonds().events)
         s.broken_bonds.push_back({0.5 * (p.x[e.i] + p.x[e.j]), 0.5 * (p.y[e.i] + p.y[e.j]), double(int(e.mode))});
     const auto& c = sim.contacts();
-    for (std::size_t k = 0; k < c.size(); ++k)
-        if (c.fn[k] != 0.0) s.forces.push_back({p.x[c.i[k]], p.y[c.i[k]], p.x[c.j[k]], p.y[c.j[k]], c.fn[k]});
     for (std::size_t k = 0; k < c.size(); ++k)
         if (c.fn[k] != 0.0 || c.fs[k] != 0.0) {
             s.contact_pairs.push_back({c.i[k], c.j[k]});
