@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "common/arguments.hpp"
+#include "common/biaxial_options.hpp"
 #include "mhbs/protocol/biaxial_pictures.hpp"
 #include "mhbs/protocol/biaxial_output.hpp"
 #include "mhbs/protocol/biaxial_test.hpp"
@@ -59,10 +60,7 @@ arguments make_arguments() {
 }
 
 // Defaults that --preset changes (docs/speed-accuracy.md gives the measured error and cost of each).
-struct preset {
-    long long particles = 1500;
-    double strain_rate = 0.25, dt_safety = 0.8, density_scaling = 1.0;
-};
+using preset = mhbs_examples::biaxial_defaults;
 
 preset preset_from(const arguments& a) {
     const std::string name = a.text("preset", "");
@@ -74,20 +72,8 @@ preset preset_from(const arguments& a) {
 }
 
 mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
-    mhbs::protocol::biaxial_settings s;
-    const preset p = preset_from(a);
-    const auto particles = a.integer("particles", p.particles);
-    if (particles < 50 || particles > 1000000)
-        throw mhbs::invalid_parameter("--particles", double(particles), "[50, 1000000]");
-    s.specimen = mhbs::specimen::generation_settings::for_particles(std::size_t(particles), a.number("void-ratio", 0.27));
-    s.specimen.seed = std::uint64_t(a.integer("seed", 1));
-    s.temperature = a.number("temperature", 274.0);
-    s.water_pressure = a.number("water-pressure", 10.0e6);
-    s.confining = a.number("confining", 1.0e6);
-    s.strain_rate = a.number("strain-rate", p.strain_rate);
-    s.max_strain = a.number("max-strain", 0.15);
+    mhbs::protocol::biaxial_settings s = mhbs_examples::common_biaxial_settings(a, preset_from(a));
     s.consolidation_rate = a.number("consolidation-rate", 0.0);  // 0: twice the shear rate
-    s.sample_strain = a.number("sample-strain", 1.0e-4);
     s.bonds = !a.has("no-bonds");
     s.l_cr = a.number("lcr", 6.0e-4);
     s.l_min = a.number("lmin", 0.1 * s.l_cr);
@@ -104,11 +90,7 @@ mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
         s.time_step.mode = mhbs::time_step_mode::fixed;
         s.time_step.dt = a.number("dt", 0.0);
     }
-    s.time_step.safety = a.number("dt-safety", p.dt_safety);
-    s.time_step.density_scaling = a.number("density-scaling", p.density_scaling);
     s.packing_file = a.text("packing", "");
-    s.threads = int(a.integer("threads", 0));
-    s.specimen.threads = s.threads;
     return s;
 }
 

@@ -27,6 +27,7 @@
 #include <fmt/format.h>
 
 #include "../../examples/common/arguments.hpp"
+#include "../../examples/common/biaxial_options.hpp"
 #include "mhbs/neighbour/linked_cells.hpp"
 #include "mhbs/protocol/biaxial_output.hpp"
 #include "mhbs/protocol/biaxial_pictures.hpp"
@@ -103,30 +104,10 @@ arguments make_arguments() {
         });
 }
 
-// The same inputs, with the same defaults, as examples/biaxial.cpp's settings_from (without presets,
+// The options shared with examples/biaxial.cpp (examples/common/biaxial_options.hpp; without presets,
 // packing files, rigid side walls, fixed dt and the l_cr / l_min / phase options, which the knob rows
 // do not vary).
-mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
-    mhbs::protocol::biaxial_settings s;
-    const auto particles = a.integer("particles", 1500);
-    if (particles < 50 || particles > 1000000)
-        throw mhbs::invalid_parameter("--particles", double(particles), "[50, 1000000]");
-    s.specimen = mhbs::specimen::generation_settings::for_particles(std::size_t(particles), a.number("void-ratio", 0.27));
-    s.specimen.seed = std::uint64_t(a.integer("seed", 1));
-    s.temperature = a.number("temperature", 274.0);
-    s.water_pressure = a.number("water-pressure", 10.0e6);
-    s.confining = a.number("confining", 1.0e6);
-    s.strain_rate = a.number("strain-rate", 0.25);
-    s.max_strain = a.number("max-strain", 0.15);
-    s.sample_strain = a.number("sample-strain", 1.0e-4);
-    s.l_cr = 6.0e-4;
-    s.l_min = 0.1 * s.l_cr;
-    s.time_step.safety = a.number("dt-safety", 0.8);
-    s.time_step.density_scaling = a.number("density-scaling", 1.0);
-    s.threads = int(a.integer("threads", 0));
-    s.specimen.threads = s.threads;
-    return s;
-}
+mhbs::protocol::biaxial_settings settings_from(const arguments& a) { return mhbs_examples::common_biaxial_settings(a); }
 
 }  // namespace
 
