@@ -81,7 +81,10 @@ struct kernel_fixture {
         }
         for (auto* c : {&fn, &fs, &m}) c->assign(kernel_contacts, 0.0);
         if constexpr (Law::has_bond) {
-            params.bond = hb::parameters::from(mhbs::hydrate_properties<mhbs::signed_phase>(274, 10e6));
+            // The first policies (stiff debris, l_b = max(gap, l_min)): the debris rows below need them.
+            params.bond = hb::parameters::from(mhbs::hydrate_properties<mhbs::signed_phase>(274, 10e6), 6e-4, 1.0, -1.0,
+                                               0.5, mhbs::contact::post_failure::stiff_debris,
+                                               mhbs::contact::bond_thickness::constant);
             if (setup != bond_setup::none) form_bonds(setup);
         }
     }

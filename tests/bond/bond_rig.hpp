@@ -32,14 +32,23 @@ inline constexpr double kn_p = 6.0e8;       // particle part, Table 3
 inline constexpr double mu_p = 0.5;
 
 /// Round-number hydrate: E = 300 MPa, sigma_c = 6 MPa, sigma_t = 5 MPa, l_cr = 0.6 mm, l_min = 0.06 mm.
-inline hb::parameters round_bond() {
+/// The policies default to the first choices (stiff_debris, constant l_min), whose numbers the
+/// failure-path tests derive; the tests of the other policies name theirs.
+inline hb::parameters round_bond(mhbs::contact::post_failure after = mhbs::contact::post_failure::stiff_debris,
+                                 mhbs::contact::bond_thickness thickness = mhbs::contact::bond_thickness::constant) {
     hb::parameters p;
     p.E = 3.0e8;
     p.sigma_c = 6.0e6;
     p.sigma_t = 5.0e6;
+    p.after = after;
+    p.thickness = thickness;
     p.validate();
     return p;
 }
+
+/// t0 of the Eq. 7 bridge at beta_b = 1 for r = 3 mm: r (2 - sqrt(3/4) - 2 asin(1/2)) =
+/// 3e-3 * (2 - 0.8660254038 - 1.0471975512) = 3e-3 * 0.0867770450 m.
+inline constexpr double bridge_t0_3mm = 3e-3 * 0.0867770450;
 
 /// The spec's numbers for a bond between two discs of radius `radius`, computed independently of
 /// the kernel: Eq. 6 stiffnesses, Eq. 9 resistances.
@@ -65,7 +74,14 @@ inline bond_numbers numbers(const hb::parameters& p, double gap, double ri = rad
     const double r = 2.0 * ri * rj / (ri + rj);  // common radius (section 1)
     n.mu_b = p.mu_b;
     n.B = p.beta_b * r;                          // bond width (section 3)
-    n.l_b = std::max(gap, p.l_min);              // spec choice l_b = max(gap, l_min)
+    const double g = std::max(gap, 0.0);
+    // Thickness policies (section 3); the bridge value is the hand-derived one for r = 3 mm.
+    const double t0 = bridge_t0_3mm * r / 3e-3 * (p.beta_b == 1.0 ? 1.0 : NAN);
+    switch (p.thickness) {
+        case mhbs::contact::bond_thickness::constant: n.l_b = std::max(g, p.l_min); break;
+        case mhbs::contact::bond_thickness::bridge: n.l_b = std::max(g, t0); break;
+        case mhbs::contact::bond_thickness::gap_plus_bridge: n.l_b = g + t0; break;
+    }
     n.kn = n.B * p.E / n.l_b;                    // Eq. 6a
     n.ks = n.kn / 1.5;                           // Eq. 6b
     n.km = n.kn * n.B * n.B / 12.0;              // Eq. 6c

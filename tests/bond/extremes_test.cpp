@@ -89,7 +89,9 @@ TEST_CASE("nearly no hydrate (L -> 0+) gives finite forces everywhere", "[bond][
     CHECK(props.sigma_c == Approx(3.4856e6).epsilon(1e-3));
     REQUIRE(props.sigma_t > 0);
     CHECK(props.sigma_t < 10.0);
-    const auto p = hb::parameters::from(props);
+    // The first policies (stiff debris, l_b = l_min), which the numbers in the comments below use.
+    const auto p = hb::parameters::from(props, 6e-4, 1.0, -1.0, 0.5, mhbs::contact::post_failure::stiff_debris,
+                                        mhbs::contact::bond_thickness::constant);
     const auto N = numbers(p, 0.0);
 
     SECTION("the envelope and the kernel over the whole Fn_b range, float and double") {
@@ -242,18 +244,27 @@ TEST_CASE("the stiffest bond (l_b = l_min) shortens the automatic time step", "[
 }
 
 TEMPLATE_TEST_CASE("a huge overlap of a bonded pair stays finite", "[bond][extremes]", float, double) {
-    const auto p = hb::parameters::from(mhbs::hydrate_properties<mhbs::signed_phase>(274, 10e6));
-    pair_rig<TestType> rig(p, 0.0);
-    REQUIRE(rig.formed() == 1);
-    // Centre distance 0.2 r (overlap 1.8 r) and then coincident centres: Fn_b = kn_b u_n up to
-    // 1.58e10 * 6e-3 = 9.5e7 N, far beyond R_cb: compression failure, then debris.
-    for (double d : {0.2 * radius, 0.0, 1e-9, 0.0, 0.5 * radius}) {
-        CAPTURE(d);
-        rig.step_polar(d, 0.3, 0.0, 0.0);
-        REQUIRE(all_finite(rig));
-        REQUIRE(rig.fn() > 0);
+    using mhbs::contact::post_failure;
+    for (auto after : {post_failure::eq5a, post_failure::residual_caps, post_failure::stiff_debris}) {
+        CAPTURE(mhbs::contact::to_string(after));
+        const auto p = hb::parameters::from(mhbs::hydrate_properties<mhbs::signed_phase>(274, 10e6), 6e-4, 1.0, -1.0,
+                                            0.5, after);
+        pair_rig<TestType> rig(p, 0.0);
+        REQUIRE(rig.formed() == 1);
+        // Centre distance 0.2 r (overlap 1.8 r) and then coincident centres: Fn_b = kn_b u_n up to
+        // 3.6e9 * 6e-3 = 2.2e7 N (bridge thickness), far beyond R_cb: compression failure.
+        for (double d : {0.2 * radius, 0.0, 1e-9, 0.0, 0.5 * radius}) {
+            CAPTURE(d);
+            rig.step_polar(d, 0.3, 0.0, 0.0);
+            REQUIRE(all_finite(rig));
+            REQUIRE(rig.fn() > 0);
+        }
+        REQUIRE(rig.sim().bonds().events.size() == 1);
+        CHECK(rig.sim().bonds().events[0].mode == bond_failure::compression);
+        // The discs still overlap, so what is left depends on the post-failure policy.
+        const bond_state left = after == post_failure::stiff_debris    ? bond_state::debris
+                                : after == post_failure::residual_caps ? bond_state::roughened
+                                                                       : bond_state::none;
+        CHECK(rig.state() == left);
     }
-    REQUIRE(rig.sim().bonds().events.size() == 1);
-    CHECK(rig.sim().bonds().events[0].mode == bond_failure::compression);
-    CHECK(rig.state() == bond_state::debris);
 }

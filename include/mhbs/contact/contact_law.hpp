@@ -104,13 +104,30 @@ struct contact_law {
     }
 
 private:
+    /// A bond part that can hand a failed bond's residual coefficients to the particle caps.
+    static constexpr bool bond_adjusts_caps = requires { Bond::adjusts_particle_caps; };
+
     template <class S>
     static contact_force<S> particle_and_rolling(const parameters& p, const contact_kinematics<S>& k, S* const* h,
                                                  std::size_t c) noexcept {
-        const auto part = Particle::apply(p.particle, k, h[0][c]);
-        contact_force<S> f{part.fn, part.fs, S(0)};
-        if constexpr (has_rolling) f.m = Rolling::apply(p.rolling, k, S(p.particle.kn), part.fn, h[rolling_offset][c]);
-        return f;
+        if constexpr (bond_adjusts_caps) {
+            // State from the previous step: a bond that fails now roughens its contact from the next.
+            const bool rough = Bond::roughened(h + bond_offset, c);
+            const S mu = rough ? S(p.bond.mu_b) : S(p.particle.mu);
+            const auto part = Particle::apply(p.particle, k, h[0][c], mu);
+            contact_force<S> f{part.fn, part.fs, S(0)};
+            if constexpr (has_rolling) {
+                const S beta = rough ? S(p.bond.beta_b) : S(p.rolling.beta);
+                f.m = Rolling::apply(p.rolling, k, S(p.particle.kn), part.fn, h[rolling_offset][c], beta);
+            }
+            return f;
+        } else {
+            const auto part = Particle::apply(p.particle, k, h[0][c]);
+            contact_force<S> f{part.fn, part.fs, S(0)};
+            if constexpr (has_rolling)
+                f.m = Rolling::apply(p.rolling, k, S(p.particle.kn), part.fn, h[rolling_offset][c]);
+            return f;
+        }
     }
     template <class S>
     static void add(contact_force<S>& f, const contact_force<S>& bond) noexcept {

@@ -8,6 +8,9 @@
 // without division (Fs^2 R_rb^2 + M^2 R_sb^2 >= R_sb^2 R_rb^2), so a vanishing resistance at
 // Fn_b -> -R_tb cannot produce 0/0.
 //
+// What a failed bond carries and how thick a bond is are run-time policies (bond_policies.hpp),
+// loop-invariant in the kernel.
+//
 // Sign convention (spec section 1): stored forces are what disc i receives; Fn_b > 0 compression.
 #pragma once
 
@@ -16,6 +19,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "mhbs/contact/bond_policies.hpp"
 #include "mhbs/contact/contact_law.hpp"
 #include "mhbs/contact/kinematics.hpp"
 #include "mhbs/contact/result.hpp"
@@ -34,8 +38,9 @@ enum class bond_failure : std::uint8_t {
     shear_compression = 4,   // Eq. 8b with Fn_b >= 0
 };
 
-/// Bond state stored per contact.
-enum class bond_state : std::uint8_t { none = 0, intact = 1, debris = 2 };
+/// Bond state stored per contact. `debris` exists only under post_failure::stiff_debris and
+/// `roughened` (a failed bond whose discs still touch) only under post_failure::residual_caps.
+enum class bond_state : std::uint8_t { none = 0, intact = 1, debris = 2, roughened = 3 };
 
 struct hydrate_bond {
     static constexpr bool enabled = true;
@@ -60,12 +65,15 @@ struct hydrate_bond {
         double mu_b = 0.5;     // bond friction, residual and Eq. 9c
         double beta_b = 1.0;   // bond width coefficient, Table 3
         double l_cr = 6.0e-4;  // critical bonding distance (m), Table 3
-        double l_min = 6.0e-5; // smallest bond thickness (m); spec choice 0.1 l_cr
+        double l_min = 6.0e-5; // smallest bond thickness (m) of the `constant` thickness policy
         envelope_parameters envelope = envelope_parameters_from_lcr(6.0e-4);
+        post_failure after = post_failure::eq5a;       // spec section 4 default
+        bond_thickness thickness = bond_thickness::bridge;  // spec section 3 default
 
-        /// Bond parameters for a hydrate state; l_min < 0 picks the spec's default 0.1 l_cr.
+        /// Bond parameters for a hydrate state; l_min < 0 picks 0.1 l_cr (used by `constant` only).
         static parameters from(const mh_properties& hydrate, double l_cr = 6.0e-4, double beta_b = 1.0,
-                               double l_min = -1.0, double mu_b = 0.5) {
+                               double l_min = -1.0, double mu_b = 0.5, post_failure after = post_failure::eq5a,
+                               bond_thickness thickness = bond_thickness::bridge) {
             parameters p;
             p.E = hydrate.E;
             p.sigma_c = hydrate.sigma_c;
@@ -74,6 +82,8 @@ struct hydrate_bond {
             p.beta_b = beta_b;
             p.l_min = l_min < 0 ? 0.1 * l_cr : l_min;
             p.mu_b = mu_b;
+            p.after = after;
+            p.thickness = thickness;
             p.envelope = envelope_parameters_from_lcr(l_cr);
             p.validate();
             return p;
@@ -87,6 +97,9 @@ struct hydrate_bond {
             require_in_open("bond.beta_b", beta_b, 0.0, 2.0);
             check_lcr(l_cr);
             require_in_open_closed("bond.l_min", l_min, 0.0, l_cr, " m (0 < l_min <= l_cr)");
+            if (int(after) > 2) throw invalid_parameter("bond.after", double(int(after)), "eq5a, residual_caps or stiff_debris");
+            if (int(thickness) > 2)
+                throw invalid_parameter("bond.thickness", double(int(thickness)), "bridge, constant or gap_plus_bridge");
             // The envelope shape is a function of l_cr (Eq. 10): a hand-set l_cr must come with it.
             const auto fit = envelope_parameters_from_lcr(l_cr);
             if (std::abs(fit.f_s - envelope.f_s) > 1e-12 || std::abs(fit.g_s - envelope.g_s) > 1e-12 ||
@@ -97,9 +110,15 @@ struct hydrate_bond {
         }
     };
 
-    /// Bond thickness at formation, spec choice: l_b = max(gap, l_min).
-    static double thickness(const parameters& p, double un_at_formation) noexcept {
-        return std::max(-un_at_formation, p.l_min);
+    /// Bond thickness l_b at formation (spec section 3 policies); r is the pair's common radius.
+    static double thickness(const parameters& p, double un_at_formation, double r) noexcept {
+        const double gap = std::max(0.0, -un_at_formation);
+        switch (p.thickness) {
+            case bond_thickness::constant: return std::max(gap, p.l_min);
+            case bond_thickness::gap_plus_bridge: return gap + bridge_thickness(r, p.beta_b);
+            case bond_thickness::bridge: break;
+        }
+        return std::max(gap, bridge_thickness(r, p.beta_b));
     }
 
     /// Forms a bond on row c when the gap is below l_cr (touching pairs included) and the hydrate
@@ -115,7 +134,7 @@ struct hydrate_bond {
         h[state][c] = S(double(bond_state::intact));
         h[un0][c] = k.un;
         h[width][c] = S(b);
-        h[kn][c] = S(b * p.E / thickness(p, double(k.un)));
+        h[kn][c] = S(b * p.E / thickness(p, double(k.un), double(k.r_common)));
         h[fs][c] = S(0);
         h[m][c] = S(0);
         h[mode][c] = S(0);
@@ -146,6 +165,7 @@ struct hydrate_bond {
         const S st = h[state][c];
         const bool intact = st == S(1);
         const bool debris = st == S(2);
+        const bool roughened = st == S(3);
         const S kn_b = h[kn][c];
         const S ks_b = kn_b / S(1.5);                 // Eq. 6b
         const S b = h[width][c];
@@ -171,16 +191,21 @@ struct hydrate_bond {
         const bool failed = intact & (fails_tension | fails_compression);
         const bool is_pending = intact & !failed & !surely_holds;
         const S failure = fails_tension ? S(double(bond_failure::tension)) : S(double(bond_failure::compression));
-
-        const bool residual = debris | failed;
-        const contact_force<S> rest = debris_force(p, b, fn_trial, fs_trial, m_trial);
-        // Deleted for good after a tension failure or once the debris separates (un_b <= 0).
-        const bool deleted = (intact & fails_tension) | (residual & !(un_b > S(0)));
         const bool holds = intact & !failed;
+
+        // After failure (spec section 4); the policy is the same for every row.
+        const bool stiff = p.after == post_failure::stiff_debris;
+        const bool rough = p.after == post_failure::residual_caps;
+        // stiff_debris: a strut in compression, deleted after a tension failure or once un_b <= 0.
+        const bool residual = stiff & (debris | failed);
+        const bool deleted = (failed & fails_tension) | !(un_b > S(0));
         const bool carries_debris = residual & !deleted;
+        // residual_caps: a failed bond marks its contact while the discs touch (u_n >= 0).
+        const bool stays_rough = rough & (roughened | failed) & (k.un >= S(0));
+        const contact_force<S> rest = debris_force(p, b, fn_trial, fs_trial, m_trial);
 
         h[mode][c] = failed ? -failure : (is_pending ? S(envelope_pending) : h[mode][c]);
-        h[state][c] = deleted ? S(0) : (residual ? S(2) : st);
+        h[state][c] = holds ? S(1) : (carries_debris ? S(2) : (stays_rough ? S(3) : S(0)));
         const S f_fn = holds ? fn_trial : (carries_debris ? rest.fn : S(0));
         const S f_fs = holds ? fs_trial : (carries_debris ? rest.fs : S(0));
         const S f_m = holds ? m_trial : (carries_debris ? rest.m : S(0));
@@ -189,7 +214,7 @@ struct hydrate_bond {
         return {is_pending ? S(0) : f_fn, is_pending ? S(0) : f_fs, is_pending ? S(0) : f_m};
     }
 
-    /// Debris after failure (spec choice): compression only, residual friction and moment caps.
+    /// stiff_debris after failure: compression only, residual friction and moment caps.
     template <class S>
     static contact_force<S> debris_force(const parameters& p, S b, S fn_trial, S fs_trial, S m_trial) noexcept {
         const S fn = std::max(S(0), fn_trial);
@@ -223,19 +248,33 @@ struct hydrate_bond {
         const bond_failure failure = fn_trial < S(0) ? bond_failure::shear_tension : bond_failure::shear_compression;
         h[mode][c] = -S(double(failure));
         contact_force<S> f{S(0), S(0), S(0)};
-        if (un_b > S(0)) f = debris_force(p, b, fn_trial, fs_trial, m_trial);  // else deleted
-        h[state][c] = un_b > S(0) ? S(2) : S(0);
+        S next = S(0);  // eq5a: the bond part is gone
+        if (p.after == post_failure::stiff_debris && un_b > S(0)) {
+            f = debris_force(p, b, fn_trial, fs_trial, m_trial);
+            next = S(2);
+        } else if (p.after == post_failure::residual_caps && k.un >= S(0)) {
+            next = S(3);
+        }
+        h[state][c] = next;
         h[fs][c] = f.fs;
         h[m][c] = f.m;
         return f;
     }
 
-    /// Stiffness of an intact or debris bond (Eq. 6), for the time-step guard.
+    /// Stiffness of an intact or debris bond (Eq. 6), for the time-step guard. A roughened contact
+    /// changes only the particle part's caps, not its stiffness.
     template <class S>
     static contact_stiffness stiffness(const parameters&, const S* const* h, std::size_t c) noexcept {
-        if (h[state][c] == S(0)) return {};
+        if (h[state][c] != S(1) && h[state][c] != S(2)) return {};
         const double kn_b = h[kn][c], b = h[width][c];
         return {kn_b, kn_b / 1.5, kn_b * b * b / 12.0};
+    }
+
+    /// residual_caps: the particle part of this row caps with mu_b and beta_b (spec section 4).
+    static constexpr bool adjusts_particle_caps = true;
+    template <class S>
+    [[nodiscard]] static bool roughened(const S* const* h, std::size_t c) noexcept {
+        return h[state][c] == S(3);
     }
 
     /// A pair with an intact bond or debris keeps its row whatever the distance.

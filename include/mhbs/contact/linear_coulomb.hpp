@@ -33,8 +33,14 @@ struct linear_coulomb {
     /// Eq. 4a, 4b. Out of contact the cap is zero, which also drops the shear history.
     template <class S>
     static result<S> apply(const parameters& p, const contact_kinematics<S>& k, S& fs) noexcept {
+        return apply(p, k, fs, S(p.mu));
+    }
+
+    /// The same with the friction coefficient of the cap given (a bond law may roughen a contact).
+    template <class S>
+    static result<S> apply(const parameters& p, const contact_kinematics<S>& k, S& fs, S mu) noexcept {
         const S fn = k.un >= S(0) ? S(p.kn) * k.un : S(0);
-        const S cap = S(p.mu) * fn;
+        const S cap = mu * fn;
         const S trial = fs + S(p.ks) * k.dus;
         // Selects on values, not std::clamp on references, so the loop stays vectorisable.
         const S capped = trial > cap ? cap : (trial < -cap ? -cap : trial);

@@ -28,7 +28,13 @@ struct rolling_resistance {
     /// Eq. 4c: M_p <- M_p - km_p dtheta, |M_p| <= Fn_p beta_p r / 6. fn == 0 out of contact drops M_p.
     template <class S>
     static S apply(const parameters& p, const contact_kinematics<S>& k, S kn, S fn, S& m) noexcept {
-        const S cap = fn * S(p.beta) * k.r_common / S(6);
+        return apply(p, k, kn, fn, m, S(p.beta));
+    }
+
+    /// The same with the cap's width coefficient given (the stiffness keeps beta_p).
+    template <class S>
+    static S apply(const parameters& p, const contact_kinematics<S>& k, S kn, S fn, S& m, S cap_beta) noexcept {
+        const S cap = fn * cap_beta * k.r_common / S(6);
         const S trial = m - stiffness(p, kn, k.r_common) * k.dtheta;
         const S capped = trial > cap ? cap : (trial < -cap ? -cap : trial);  // value selects vectorise
         m = capped;
