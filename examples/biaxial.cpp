@@ -12,6 +12,7 @@
 #include "common/arguments.hpp"
 #include "common/biaxial_options.hpp"
 #include "mhbs/protocol/biaxial_pictures.hpp"
+#include "mhbs/protocol/rate_check.hpp"
 #include "mhbs/protocol/biaxial_output.hpp"
 #include "mhbs/protocol/biaxial_test.hpp"
 
@@ -49,7 +50,16 @@ arguments make_arguments() {
             {"seed", "n", "random seed of specimen generation (default 1)", false},
             {"no-bonds", "", "the same specimen, unbonded", true},
             {"lcr", "m", "critical bonding distance l_cr (0.6e-3 to 1.5e-3 m; default 6e-4)", false},
-            {"lmin", "m", "smallest bond thickness l_min (0 < l_min <= l_cr; default 0.1 l_cr)", false},
+            {"lmin", "m", "bond thickness floor l_min of --thickness constant (0 < l_min <= l_cr; default 0.1 l_cr)", false},
+            {"post-failure", "eq5a|residual_caps|stiff_debris",
+             "what a failed bond carries (spec section 4; default eq5a: nothing)", false},
+            {"thickness", "bridge|constant|gap_plus_bridge",
+             "bond thickness l_b at formation (spec section 3; default bridge: max(gap, Eq. 7 bridge thickness))", false},
+            {"bond-order", "consolidate_then_bond|bond_then_consolidate",
+             "bond after consolidation (default) or on the generated specimen", false},
+            {"check-rate", "",
+             "quasi-static check: run again at half the strain rate on the same specimen (out/half_rate) and "
+             "compare peak and residual q (rate_check.json)", true},
             {"side-walls", "membrane|rigid", "side boundary: flexible membranes (default) or rigid walls held at sigma_3", false},
             {"phase", "paper|signed", "phase-distance policy of the hydrate properties (default paper)", false},
             {"packing", "FILE", "read the specimen from a packing file instead of generating it", false},
@@ -91,7 +101,57 @@ mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
         s.time_step.dt = a.number("dt", 0.0);
     }
     s.packing_file = a.text("packing", "");
+    s.post_failure = mhbs::contact::post_failure_from(a.text("post-failure", "eq5a"), "--post-failure");
+    s.thickness = mhbs::contact::bond_thickness_from(a.text("thickness", "bridge"), "--thickness");
+    const std::string order = a.text("bond-order", "consolidate_then_bond");
+    if (order == "consolidate_then_bond") s.order = mhbs::protocol::bond_order::consolidate_then_bond;
+    else if (order == "bond_then_consolidate") s.order = mhbs::protocol::bond_order::bond_then_consolidate;
+    else
+        throw usage_error(fmt::format(
+            "--bond-order must be 'consolidate_then_bond' or 'bond_then_consolidate', got '{}'", order));
     return s;
+}
+
+
+mhbs::protocol::biaxial_result run_one(const mhbs::protocol::biaxial_settings& settings, const std::string& out,
+                                       double frame_strain, bool quiet) {
+    // Constructing the test checks the hydrate state before any work or file.
+    using any_test = std::variant<mhbs::protocol::biaxial_test, mhbs::protocol::rigid_biaxial_test>;
+    any_test test = settings.sides == mhbs::protocol::side_choice::membrane ? any_test(std::in_place_index<0>, settings)
+                                                                             : any_test(std::in_place_index<1>, settings);
+    mhbs::protocol::biaxial_output output(out, settings);
+    mhbs::protocol::attach_pictures(output);
+    output.set_frame_strain(frame_strain);
+    mhbs::protocol::biaxial_observer terminal;
+    if (!quiet) {
+        terminal.log = [](const std::string& stage, const std::string& msg) { fmt::print(stderr, "[{}] {}\n", stage, msg); };
+        terminal.progress = [](const std::string& stage, double fraction, const mhbs::protocol::biaxial_sample& m,
+                               double steps_per_second, double seconds_left) {
+            if (stage == "shear")
+                fmt::print(stderr, "[shear] eps_a {:6.2f} %  q {:8.1f} kPa  eps_v {:6.2f} %  broken {:6d}  {:8.0f} steps/s  "
+                                   "{:5.0f} s left ({:3.0f} %)\n",
+                           100 * m.eps_a, m.q / 1e3, 100 * m.eps_v, m.broken[0] + m.broken[1] + m.broken[2] + m.broken[3],
+                           steps_per_second, seconds_left, 100 * fraction);
+            else
+                fmt::print(stderr, "[{}] step {:8d}  platen {:8.1f} kPa  unbalanced {:8.2e}  {:8.0f} steps/s\n", stage,
+                           m.step, m.sigma_1 / 1e3, m.unbalanced_ratio, steps_per_second);
+        };
+    }
+    const auto res = std::visit([&](auto& t) { return t.run(output.observer(terminal)); }, test);
+    output.finish(res);
+    const auto& last = res.history.back();
+    fmt::print("peak q {:.1f} kPa at eps_a {:.2f} %, residual q {:.1f} kPa, bonds {} initial / {} broken "
+               "(tension {}, compression {}, shear-tension {}, shear-compression {}), {} steps in {:.1f} s "
+               "({:.0f} steps/s)\n",
+               res.peak_q / 1e3, 100 * res.eps_a_at_peak, res.residual_q / 1e3, res.bonds_initial,
+               last.broken[0] + last.broken[1] + last.broken[2] + last.broken[3], last.broken[0], last.broken[1],
+               last.broken[2], last.broken[3], res.steps, res.wall_seconds, double(res.steps) / res.wall_seconds);
+    std::string pictures;
+    for (const char* name : {"stress_strain.png", "specimen_O.png", "specimen_B.png", "specimen_E.png"})
+        if (std::filesystem::exists(out + "/" + name)) pictures += fmt::format(", {}", name);
+    fmt::print("results in {}/ (history.csv, summary.json{}; ParaView: vtk/states.pvd{})\n", out, pictures,
+               output.frames_written() ? fmt::format(", vtk/particles.pvd with {} frames", output.frames_written()) : "");
+    return res;
 }
 
 }  // namespace
@@ -120,48 +180,21 @@ int main(int argc, char** argv) {
         return 2;
     }
     const bool quiet = args.has("quiet");
+    const bool check_rate = args.has("check-rate");
+    // The halving check shears the same specimen twice: fix the consolidation rate for both runs.
+    if (check_rate && settings.consolidation_rate == 0) settings.consolidation_rate = 2 * settings.strain_rate;
     try {
-        // Constructing the test checks the hydrate state before any work or file.
-        using any_test = std::variant<mhbs::protocol::biaxial_test, mhbs::protocol::rigid_biaxial_test>;
-        any_test test = settings.sides == mhbs::protocol::side_choice::membrane
-                            ? any_test(std::in_place_index<0>, settings)
-                            : any_test(std::in_place_index<1>, settings);
-        mhbs::protocol::biaxial_output output(out, settings);
-        mhbs::protocol::attach_pictures(output);
-        output.set_frame_strain(frame_strain);
-        mhbs::protocol::biaxial_observer terminal;
-        if (!quiet) {
-            terminal.log = [](const std::string& stage, const std::string& msg) {
-                fmt::print(stderr, "[{}] {}\n", stage, msg);
-            };
-            terminal.progress = [](const std::string& stage, double fraction, const mhbs::protocol::biaxial_sample& m,
-                                   double steps_per_second, double seconds_left) {
-                if (stage == "shear")
-                    fmt::print(stderr, "[shear] eps_a {:6.2f} %  q {:8.1f} kPa  eps_v {:6.2f} %  broken {:6d}  {:8.0f} steps/s  "
-                                       "{:5.0f} s left ({:3.0f} %)\n",
-                               100 * m.eps_a, m.q / 1e3, 100 * m.eps_v,
-                               m.broken[0] + m.broken[1] + m.broken[2] + m.broken[3], steps_per_second, seconds_left,
-                               100 * fraction);
-                else
-                    fmt::print(stderr, "[{}] step {:8d}  platen {:8.1f} kPa  unbalanced {:8.2e}  {:8.0f} steps/s\n", stage,
-                               m.step, m.sigma_1 / 1e3, m.unbalanced_ratio, steps_per_second);
-            };
+        const auto first = run_one(settings, out, frame_strain, quiet);
+        if (check_rate) {
+            auto half = settings;
+            half.strain_rate = 0.5 * settings.strain_rate;
+            const std::string half_out = out + "/half_rate";
+            if (!quiet) fmt::print(stderr, "[check-rate] the same specimen at {:.4g} 1/s into {}\n", half.strain_rate, half_out);
+            const auto second = run_one(half, half_out, frame_strain, quiet);
+            const auto check = mhbs::protocol::halving_check(first, second, settings.strain_rate);
+            check.to_json().save(out + "/rate_check.json");
+            fmt::print("{}\n", check.describe());
         }
-        const auto res = std::visit([&](auto& t) { return t.run(output.observer(terminal)); }, test);
-        output.finish(res);
-        fmt::print("peak q {:.1f} kPa at eps_a {:.2f} %, residual q {:.1f} kPa, bonds {} initial / {} broken "
-                   "(tension {}, compression {}, shear-tension {}, shear-compression {}), {} steps in {:.1f} s "
-                   "({:.0f} steps/s)\n",
-                   res.peak_q / 1e3, 100 * res.eps_a_at_peak, res.residual_q / 1e3, res.bonds_initial,
-                   res.history.back().broken[0] + res.history.back().broken[1] + res.history.back().broken[2] +
-                       res.history.back().broken[3],
-                   res.history.back().broken[0], res.history.back().broken[1], res.history.back().broken[2],
-                   res.history.back().broken[3], res.steps, res.wall_seconds, double(res.steps) / res.wall_seconds);
-        std::string pictures;
-        for (const char* name : {"stress_strain.png", "specimen_O.png", "specimen_B.png", "specimen_E.png"})
-            if (std::filesystem::exists(out + "/" + name)) pictures += fmt::format(", {}", name);
-        fmt::print("results in {}/ (history.csv, summary.json{}; ParaView: vtk/states.pvd{})\n", out, pictures,
-                   output.frames_written() ? fmt::format(", vtk/particles.pvd with {} frames", output.frames_written()) : "");
     } catch (const mhbs::invalid_parameter& e) {
         fmt::print(stderr, "biaxial: {}\n", e.what());
         return 2;

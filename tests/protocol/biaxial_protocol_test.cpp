@@ -16,6 +16,7 @@
 #include "mhbs/io/packing_file.hpp"
 #include "mhbs/protocol/biaxial_output.hpp"
 #include "mhbs/protocol/biaxial_test.hpp"
+#include "mhbs/protocol/rate_check.hpp"
 #include "mhbs/specimen/layered_compaction.hpp"
 
 namespace {
@@ -138,15 +139,20 @@ TEST_CASE("consolidation brings platens and membranes to sigma_3", "[protocol][c
     CHECK(std::abs(r.history.front().sigma_3 - 1e6) / 1e6 < 0.005);
 }
 
-TEST_CASE("bonded shear peaks above the unbonded specimen, then softens and dilates", "[protocol][shear]") {
+TEST_CASE("bonded shear peaks earlier and above the unbonded specimen, then dilates", "[protocol][shear]") {
+    // 300 discs at 2 1/s: a fast test, so only the ordering is asserted (the calibration study,
+    // docs/calibration.md, measures the quasi-static numbers). Under eq5a the broken bonds carry
+    // nothing, so the bonded specimen keeps its frictional strength after the peak: no large
+    // softening here (it was 0.8 peak under stiff_debris, a dynamic artefact).
     const auto& bonded = run(274, 10e6, true);
     const auto& unbonded = run(274, 10e6, false);
-    INFO("bonded peak " << bonded.peak_q << " Pa at " << bonded.eps_a_at_peak << ", unbonded peak " << unbonded.peak_q);
+    INFO("bonded peak " << bonded.peak_q << " Pa at " << bonded.eps_a_at_peak << ", unbonded peak " << unbonded.peak_q
+                        << " at " << unbonded.eps_a_at_peak);
     CHECK(bonded.bonds_initial > 300);
     CHECK(unbonded.bonds_initial == 0);
-    CHECK(bonded.peak_q > 1.5 * unbonded.peak_q);
-    // Softening: the end of the run is well below the peak.
-    CHECK(bonded.history.back().q < 0.8 * bonded.peak_q);
+    CHECK(bonded.peak_q > 1.1 * unbonded.peak_q);
+    CHECK(bonded.eps_a_at_peak < unbonded.eps_a_at_peak);
+    CHECK(bonded.history.back().q < bonded.peak_q);
     // Dilation (eps_v is compression positive): the specimen ends looser than its least volume.
     double most_compressed = -1;
     for (const auto& m : bonded.history) most_compressed = std::max(most_compressed, m.eps_v);
@@ -202,4 +208,71 @@ TEST_CASE("rigid servo side walls: both platens and both walls reach sigma_3", "
     CHECK(std::abs(r.history.front().sigma_3 - 1e6) / 1e6 < 0.005);
     CHECK(r.bonds_initial > 300);
     CHECK(r.peak_q > 1e6);
+}
+
+TEST_CASE("bond_then_consolidate bonds the generated specimen, consolidate_then_bond the consolidated one",
+          "[protocol][bonds][policy]") {
+    // Bonds form on every pair with a gap below l_cr (spec section 3). Bonded first, they form on
+    // the packing as generated: count those pairs directly from the packing file.
+    const auto& discs = specimen().discs;
+    std::int64_t close_pairs = 0;
+    for (std::size_t i = 0; i < discs.size(); ++i)
+        for (std::size_t j = i + 1; j < discs.size(); ++j) {
+            const double d = std::hypot(discs.x[j] - discs.x[i], discs.y[j] - discs.y[i]);
+            if (d - discs.r[i] - discs.r[j] < 6e-4) ++close_pairs;
+        }
+    auto s = short_test(274, 10e6, true, 0.004);
+    s.order = mhbs::protocol::bond_order::bond_then_consolidate;
+    const auto first = mhbs::protocol::biaxial_test(s).run();
+    CHECK(first.bonds_initial == close_pairs);
+    // Bonded under sigma_3 instead, the consolidated specimen has its gaps closed a little: at
+    // least as many pairs within l_cr (measured here: more).
+    const auto& after = run(274, 10e6, true);
+    INFO("bonded first " << first.bonds_initial << ", after consolidation " << after.bonds_initial);
+    CHECK(after.bonds_initial >= first.bonds_initial);
+    // Bonds broken while consolidating are counted before the shear starts.
+    CHECK(first.history.front().bonds_intact + first.history.front().broken[0] + first.history.front().broken[1] +
+              first.history.front().broken[2] + first.history.front().broken[3] ==
+          first.bonds_initial);
+    CHECK(first.consolidation_error < 0.005);
+}
+
+TEST_CASE("the halving check compares peak and residual q at a rate and at half of it", "[protocol][rate]") {
+    biaxial_result fast, slow;
+    fast.peak_q = 2.00e6;
+    slow.peak_q = 1.92e6;  // |2.00 - 1.92| / 1.92 = 4.17 % < 5 %
+    fast.residual_q = 1.10e6;
+    slow.residual_q = 1.00e6;  // 10 % exactly: not under 10 %
+    fast.eps_a_at_peak = 0.004;
+    slow.eps_a_at_peak = 0.0035;
+    auto h = mhbs::protocol::halving_check(fast, slow, 0.0625);
+    CHECK(h.peak_change == Approx(0.08 / 1.92));
+    CHECK(h.peak_passes());
+    CHECK(h.residual_change == Approx(0.1));
+    CHECK_FALSE(h.residual_passes());
+    CHECK_FALSE(h.passes());
+    slow.residual_q = 1.05e6;  // 4.8 %
+    h = mhbs::protocol::halving_check(fast, slow, 0.0625);
+    CHECK(h.passes());
+    CHECK_THAT(h.describe(), Catch::Matchers::Contains("passes") && Catch::Matchers::Contains("4.2 %"));
+    // A peak inside the platen's start ramp fails the check whatever the numbers.
+    slow.peak_in_ramp = true;
+    CHECK_FALSE(mhbs::protocol::halving_check(fast, slow, 0.0625).passes());
+    CHECK_THAT(h.to_json().text(), Catch::Matchers::Contains("\"passes\": true"));
+}
+
+TEST_CASE("a peak inside the platen's start ramp is flagged and warned about", "[protocol][rate]") {
+    // A ramp over all but the last 1e-3 of a 1 % test: the bonded peak (early, section 10) falls in it.
+    auto s = short_test(274, 10e6, true, 0.01);
+    s.ramp_strain = 0.009;
+    std::string warned;
+    mhbs::reset_warnings();
+    mhbs::scoped_warning_sink sink([&](std::string_view m) { warned = std::string(m); });
+    const auto r = mhbs::protocol::biaxial_test(s).run();
+    INFO("peak at " << r.eps_a_at_peak);
+    REQUIRE(r.eps_a_at_peak <= 0.009);
+    CHECK(r.peak_in_ramp);
+    CHECK_THAT(warned, Catch::Matchers::Contains("start ramp"));
+    // The unbonded specimen at the default ramp (5e-4) peaks far beyond it.
+    CHECK_FALSE(run(274, 10e6, false).peak_in_ramp);
 }

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "mhbs/contact/bond_policies.hpp"
 #include "mhbs/contact/linear_coulomb.hpp"
 #include "mhbs/core/error.hpp"
 #include "mhbs/core/time_step.hpp"
@@ -22,6 +23,13 @@ inline const char* to_string(phase_choice p) noexcept { return p == phase_choice
 enum class side_choice { membrane, rigid_walls };
 
 inline const char* to_string(side_choice s) noexcept { return s == side_choice::membrane ? "membrane" : "rigid_walls"; }
+
+/// When the hydrate bonds form (spec section 3, "order of bonding").
+enum class bond_order { consolidate_then_bond, bond_then_consolidate };
+
+inline const char* to_string(bond_order o) noexcept {
+    return o == bond_order::consolidate_then_bond ? "consolidate_then_bond" : "bond_then_consolidate";
+}
 
 struct biaxial_settings {
     specimen::generation_settings specimen = specimen::generation_settings::for_particles(1500);
@@ -45,6 +53,10 @@ struct biaxial_settings {
     contact::linear_coulomb::parameters particle{};  // kn_p, ks_p, mu_p (Table 3)
     double rolling_beta = 0.5;                       // beta_p (Table 3)
     double l_cr = 6.0e-4, beta_b = 1.0, l_min = -1.0, mu_b = 0.5;  // bond (Table 3); l_min < 0: 0.1 l_cr
+    // The open choices of the bond law (spec sections 3, 4), defaults from docs/calibration.md.
+    contact::post_failure post_failure = contact::post_failure::eq5a;
+    contact::bond_thickness thickness = contact::bond_thickness::bridge;
+    bond_order order = bond_order::consolidate_then_bond;
     double membrane_spring = 6.0e6;                  // tension-only link stiffness (N/m)
 
     double consolidation_tolerance = 0.005;   // mean platen stress within 0.5 % of sigma_3

@@ -24,6 +24,7 @@
 #include <fmt/format.h>
 
 #include "mhbs/core/packing.hpp"
+#include "mhbs/core/warning.hpp"
 #include "mhbs/hydrate/properties.hpp"
 #include "mhbs/hydrate/saturation.hpp"
 #include "mhbs/io/packing_file.hpp"
@@ -44,7 +45,8 @@ struct biaxial_sample {
     double unbalanced_ratio = 0, kinetic_energy = 0, dt = 0, wall_seconds = 0;
 };
 
-/// Named states of the shear stage: O start, A initial yield, B peak, C/D/E at 2/6/10 % strain.
+/// Named states of the shear stage: O start, A initial yield (secant modulus below 70 % of the
+/// initial one), B peak, C/D/E at 2/6/10 % strain.
 struct state_marker {
     char name;
     double eps_a;
@@ -71,6 +73,7 @@ struct biaxial_result {
     double consolidation_unbalanced = 0;
     mh_properties hydrate{};
     double bond_stiffness_min = 0, bond_stiffness_max = 0;
+    bool peak_in_ramp = false;  // the peak came while the platen was still speeding up
 };
 
 
@@ -112,7 +115,9 @@ public:
     explicit basic_biaxial_test(biaxial_settings s) : s_(std::move(s)) {
         s_.validate();
         hydrate_ = detail::hydrate_for(s_);  // validates T, sigma_w, rho* and may warn (paper policy)
-        if (s_.bonds) bond_ = contact::hydrate_bond::parameters::from(hydrate_, s_.l_cr, s_.beta_b, s_.l_min, s_.mu_b);
+        if (s_.bonds)
+            bond_ = contact::hydrate_bond::parameters::from(hydrate_, s_.l_cr, s_.beta_b, s_.l_min, s_.mu_b,
+                                                            s_.post_failure, s_.thickness);
     }
 
     [[nodiscard]] const biaxial_settings& settings() const noexcept { return s_; }
@@ -168,22 +173,17 @@ public:
         log("boundary", fmt::format("{}, dt = {:.4g} s ({})", sim.boundary().describe(), sim.dt(),
                                     sim.critical().describe()));
 
-        // (3) consolidation
+        // (3) consolidation and (4) bonds, in the order the settings name
+        const bool bond_first = s_.bonds && s_.order == bond_order::bond_then_consolidate;
+        if (bond_first) form_bonds(sim, res, solid, log);
         consolidate(sim, res, obs, log);
         const double h0 = sim.boundary().height();
         const double a0 = sim.boundary().specimen_area();
         res.void_ratio = a0 / solid - 1.0;
-
-        // (4) bonds
-        if (s_.bonds) {
-            res.bonds_initial = std::int64_t(sim.form_bonds());
-            bond_statistics(sim, res, a0 - solid);
-            log("bonds", fmt::format("{} bonds formed (L = {:.5g}, E = {:.4g} MPa, sigma_c = {:.4g} MPa, sigma_t = {:.4g} "
-                                     "MPa), kn_b from {:.3g} to {:.3g} N/m, S_MH = {:.3f}; dt = {:.4g} s",
-                                     res.bonds_initial, hydrate_.L, hydrate_.E / 1e6, hydrate_.sigma_c / 1e6,
-                                     hydrate_.sigma_t / 1e6, res.bond_stiffness_min, res.bond_stiffness_max,
-                                     res.saturation, sim.dt()));
-        }
+        if (s_.bonds && !bond_first) form_bonds(sim, res, solid, log);
+        if (bond_first)
+            log("bonds", fmt::format("{} of {} bonds broke during consolidation", sim.bonds().broken_total(),
+                                     res.bonds_initial));
 
         // (5) shear
         const double rho = s_.specimen.density * s_.time_step.density_scaling;
@@ -196,8 +196,16 @@ public:
                                  res.inertial_number < 1e-3 ? "" : " (>= 1e-3: not quasi-static)",
                                  100 * s_.max_strain));
         // I < 1e-3 is necessary, not sufficient, for bonded specimens: their peak depends on the
-        // platen speed well below it (docs/speed-accuracy.md).
+        // platen speed well below it (the halving check of docs/calibration.md decides).
         shear(sim, res, obs, h0, a0, t_start);
+        res.peak_in_ramp = res.peak_q > 0 && res.eps_a_at_peak <= s_.ramp_strain;
+        if (res.peak_in_ramp) {
+            const auto message = fmt::format(
+                "the peak q ({:.4g} kPa at {:.3g} % axial strain) lies inside the platen's start ramp (the first "
+                "{:.3g} %): it measures the start-up, not the specimen; load more slowly or shorten the ramp",
+                res.peak_q / 1e3, 100 * res.eps_a_at_peak, 100 * s_.ramp_strain);
+            warn_once("biaxial.peak_in_ramp", message);
+        }
         res.steps = sim.step_count();
         res.dt = sim.dt();
         res.dt_crit = sim.critical().dt;
@@ -206,6 +214,19 @@ public:
     }
 
 private:
+    template <class Log>
+    void form_bonds(biaxial_simulation& sim, biaxial_result& res, double solid, Log& log) const {
+        {
+            res.bonds_initial = std::int64_t(sim.form_bonds());
+            bond_statistics(sim, res, sim.boundary().specimen_area() - solid);
+            log("bonds", fmt::format("{} bonds formed (L = {:.5g}, E = {:.4g} MPa, sigma_c = {:.4g} MPa, sigma_t = {:.4g} "
+                                     "MPa), kn_b from {:.3g} to {:.3g} N/m, S_MH = {:.3f}; dt = {:.4g} s",
+                                     res.bonds_initial, hydrate_.L, hydrate_.E / 1e6, hydrate_.sigma_c / 1e6,
+                                     hydrate_.sigma_t / 1e6, res.bond_stiffness_min, res.bond_stiffness_max,
+                                     res.saturation, sim.dt()));
+        }
+    }
+
     boundary_type make_boundary(const packing& discs, double r_min) const {
         if constexpr (membranes) {
             boundary::membrane_settings ms;
@@ -390,15 +411,13 @@ private:
                 while (next_frame <= m.eps_a + 1e-12) next_frame += obs.frame_strain;
                 obs.frame(take_snapshot('F', sim, m.eps_a), res);
             }
-            // A, initial yield: with bonds, when 1 % of them have broken (bonded specimens peak within a
-            // few 1e-4 of strain, before a modulus-based rule can see anything); without bonds, when
-            // the secant modulus falls below 70 % of its early value (the curve leaves the line).
+            // A, initial yield: where the secant modulus falls below 70 % of its early value (the curve
+            // leaves the line), bonded or not. (A count of broken bonds, the first rule, made the
+            // breakage at A a definition instead of a result.)
             const double secant = m.eps_a > 0 ? m.q / m.eps_a : 0.0;
-            const double early = 5 * s_.sample_strain;
+            const double early = std::max(5 * s_.sample_strain, s_.ramp_strain);
             if (m.eps_a <= early) initial_modulus = std::max(initial_modulus, secant);
-            const bool yield_now = res.bonds_initial > 0
-                                       ? broken_now >= 0.01 * double(res.bonds_initial)
-                                       : (m.eps_a > early && initial_modulus > 0 && secant < 0.7 * initial_modulus);
+            const bool yield_now = m.eps_a > early && initial_modulus > 0 && secant < 0.7 * initial_modulus;
             if (!yielded && yield_now) {
                 yielded = true;
                 res.states.push_back({'A', m.eps_a, m.q});
