@@ -16,6 +16,7 @@
 #include "mhbs/io/png.hpp"
 #include "mhbs/io/specimen_picture.hpp"
 #include "mhbs/io/svg_canvas.hpp"
+#include "mhbs/protocol/biaxial_pictures.hpp"
 
 namespace {
 
@@ -265,6 +266,42 @@ TEST_CASE("chart SVG: axes, legend, right axis, circles", "[io][picture]") {
     CHECK(s.find("stroke-dasharray") != std::string::npos);
     CHECK(s.find("<ellipse") != std::string::npos);  // circle in data units without equal aspect
     CHECK(count_of(s, "<g") == count_of(s, "</g>"));
+}
+
+TEST_CASE("stacked charts: panels one above the other in one SVG", "[io][picture]") {
+    const scratch_dir dir("stacked");
+    mhbs::io::chart a{.title = "first"}, b{.title = "second"};
+    a.lines = {{.name = "a", .x = {0, 1}, .y = {0, 1}}};
+    b.lines = {{.name = "b", .x = {0, 1}, .y = {1, 0}}};
+    const std::string path = dir.file("stacked.svg");
+    mhbs::io::write_stacked_charts_svg({a, b}, path, 900, 480);
+    const std::string s = trimmed(slurp(path));
+    CHECK(s.find("height=\"960\"") != std::string::npos);  // two panels of 480 px
+    CHECK(s.find("<svg x=\"0\" y=\"0\"") != std::string::npos);
+    CHECK(s.find("<svg x=\"0\" y=\"480\"") != std::string::npos);
+    CHECK(count_of(s, "<svg") == 3);
+    CHECK(count_of(s, "</svg>") == 3);
+    CHECK(s.find(">first</text>") < s.find(">second</text>"));
+}
+
+TEST_CASE("the drawn breakage rate counts broken bonds per % of axial strain over each interval", "[io][picture]") {
+    // 25 rows 1e-4 apart; 3 bonds break per row from row 5 on. Intervals of 1e-3 (10 rows):
+    // rows 0-10: 3 * 6 = 18 bonds over 0.1 % -> 180 per %; rows 10-20: 30 -> 300 per %;
+    // rows 20-24 (the last, shorter interval): 12 over 0.04 % -> 300 per %.
+    std::vector<mhbs::protocol::biaxial_sample> h(25);
+    for (std::size_t k = 0; k < h.size(); ++k) {
+        h[k].eps_a = 1e-4 * double(k);
+        h[k].broken[3] = k >= 5 ? std::int64_t(3 * (k - 4)) : 0;
+    }
+    const auto [x, y] = mhbs::protocol::breakage_rate_steps(h, 1e-3);
+    REQUIRE(x.size() == 6);
+    CHECK(x[0] == Approx(0.0));
+    CHECK(x[1] == Approx(0.1));
+    CHECK(y[0] == Approx(180.0));
+    CHECK(y[1] == Approx(180.0));
+    CHECK(y[2] == Approx(300.0));
+    CHECK(x[5] == Approx(0.24));
+    CHECK(y[5] == Approx(300.0));
 }
 
 TEST_CASE("png conversion fails softly for a missing input", "[io][picture]") {

@@ -181,7 +181,8 @@ struct data_bounds {
 }  // namespace detail
 
 /// Writes `c` as an SVG of `width` x `height` pixels to `path` (atomically).
-inline void write_chart_svg(const chart& c, const std::string& path, int width = 900, int height = 600) {
+/// The chart as an SVG document.
+inline std::string chart_svg(const chart& c, int width = 900, int height = 600) {
     using detail::text_width;
     const double W = width, H = height;
     constexpr double tick_size = 13, label_size = 15, title_size = 17, legend_size = 13;
@@ -416,7 +417,28 @@ inline void write_chart_svg(const chart& c, const std::string& path, int width =
             cv.text(lx + 46, yk + 0.35 * legend_size, e.text, {legend_size});
         }
     }
-    cv.save(path);
+    return cv.str();
+}
+
+inline void write_chart_svg(const chart& c, const std::string& path, int width = 900, int height = 600) {
+    write_file_atomically(path, chart_svg(c, width, height));
+}
+
+/// Charts one above the other in one SVG (panels sharing an x axis, e.g. q with eps_v, then q with
+/// the bond breakage rate), each `height` pixels high.
+inline void write_stacked_charts_svg(const std::vector<chart>& charts, const std::string& path, int width = 900,
+                                     int height = 480) {
+    std::string out = fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" "
+                                  "viewBox=\"0 0 {0} {1}\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
+                                  width, height * int(charts.size()));
+    for (std::size_t k = 0; k < charts.size(); ++k) {
+        std::string panel = chart_svg(charts[k], width, height);
+        // Nested <svg> elements position each panel; only the opening tag needs the offset.
+        panel.replace(0, 4, fmt::format("<svg x=\"0\" y=\"{}\"", height * int(k)));
+        out += panel;
+    }
+    out += "</svg>\n";
+    write_file_atomically(path, out);
 }
 
 }  // namespace mhbs::io

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -39,24 +40,60 @@ inline void write_specimen_picture(const specimen_snapshot& s, const std::vector
     io::svg_to_png(svg, svg.substr(0, svg.size() - 4) + ".png");
 }
 
+/// The bond breakage rate dN/d eps_a, in broken bonds per % of axial strain, over intervals of at
+/// least `interval` axial strain, as steps (x in %, two points per interval). history.csv has the
+/// rate of every row (1e-4 strain), a few bonds each: drawn per interval the curve shows the trend
+/// instead of counting noise.
+inline std::pair<std::vector<double>, std::vector<double>> breakage_rate_steps(const std::vector<biaxial_sample>& history,
+                                                                              double interval) {
+    std::pair<std::vector<double>, std::vector<double>> xy;
+    auto broken = [](const biaxial_sample& m) { return double(m.broken[0] + m.broken[1] + m.broken[2] + m.broken[3]); };
+    std::size_t from = 0;
+    for (std::size_t k = 1; k < history.size(); ++k) {
+        const auto& a = history[from];
+        const auto& b = history[k];
+        if (b.eps_a - a.eps_a + 1e-12 < interval && k + 1 < history.size()) continue;
+        if (b.eps_a <= a.eps_a) continue;
+        const double per_percent = (broken(b) - broken(a)) / (100 * (b.eps_a - a.eps_a));
+        xy.first.insert(xy.first.end(), {100 * a.eps_a, 100 * b.eps_a});
+        xy.second.insert(xy.second.end(), {per_percent, per_percent});
+        from = k;
+    }
+    return xy;
+}
+
+/// Two panels on one axial-strain axis: q with eps_v, then q with the bond breakage rate
+/// dN/d eps_a (spec section 8; the source draws the rate against the stress-strain curve).
 inline void write_stress_strain_chart(const biaxial_result& res, const std::string& directory) {
-    io::chart c;
-    c.title = "Biaxial test: deviatoric stress and volumetric strain";
-    c.x_label = "axial strain eps_a (%)";
-    c.y_label = "deviatoric stress q (kPa)";
-    c.y2_label = "volumetric strain eps_v (%, compression +)";
     io::series q{"q", {}, {}, "#1f77b4"};
     io::series ev{"eps_v", {}, {}, "#d62728", true, true};
+    io::series rate{"bond breakage rate dN/d eps_a (per 0.1 % interval)", {}, {}, "#2ca02c", true};
     for (const auto& m : res.history) {
         q.x.push_back(100 * m.eps_a);
         q.y.push_back(m.q / 1e3);
         ev.x.push_back(100 * m.eps_a);
         ev.y.push_back(100 * m.eps_v);
     }
-    c.lines = {q, ev};
-    for (const auto& st : res.states) c.points.push_back({std::string(1, st.name), 100 * st.eps_a, st.q / 1e3});
+    const auto steps = breakage_rate_steps(res.history, 1e-3);
+    rate.x = steps.first;
+    rate.y = steps.second;
+    io::chart top;
+    top.title = "Biaxial test: deviatoric stress and volumetric strain";
+    top.x_label = "axial strain eps_a (%)";
+    top.y_label = "deviatoric stress q (kPa)";
+    top.y2_label = "volumetric strain eps_v (%, compression +)";
+    top.lines = {q, ev};
+    for (const auto& st : res.states) top.points.push_back({std::string(1, st.name), 100 * st.eps_a, st.q / 1e3});
+    std::vector<io::chart> panels{top};
+    if (res.bonds_initial > 0) {
+        io::chart bottom = top;
+        bottom.title = "Bond breakage rate against q";
+        bottom.y2_label = "broken bonds per % axial strain";
+        bottom.lines = {q, rate};
+        panels.push_back(bottom);
+    }
     const std::string svg = directory + "/stress_strain.svg";
-    io::write_chart_svg(c, svg);
+    io::write_stacked_charts_svg(panels, svg, 900, panels.size() > 1 ? 480 : 600);
     io::svg_to_png(svg, directory + "/stress_strain.png");
 }
 
