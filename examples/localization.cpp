@@ -26,6 +26,7 @@
 #include "common/arguments.hpp"
 #include "mhbs/io/chart.hpp"
 #include "mhbs/io/json_object.hpp"
+#include "mhbs/measure/band_membership.hpp"
 #include "mhbs/io/png.hpp"
 #include "mhbs/io/specimen_picture.hpp"
 #include "mhbs/measure/band_evolution.hpp"
@@ -461,6 +462,28 @@ int main(int argc, char** argv) {
             by_state.object(std::string(1, S), state_json);
         }
 
+        // Spec section 10: the breakage after the peak concentrates in the band. Share of the bonds
+        // broken since B that lie inside the bands of each later state (deformation, APR if none).
+        mhbs::io::json_object share_json;
+        if (std::any_of(states.begin(), states.end(), [](const auto& st) { return st.name == 'B'; })) {
+            bool have_b = false;
+            const auto at_b = m::read_broken_bonds(in, 'B', &have_b);
+            for (const auto& st : states) {
+                if (st.name == 'O' || st.name == 'A' || st.name == 'B' || !band_since_o.count(st.name) || !have_b) continue;
+                bool have_s = false;
+                const auto at_s = m::read_broken_bonds(in, st.name, &have_s);
+                if (!have_s || at_s.size() < at_b.size()) continue;
+                const auto share = m::breakage_inside_bands(at_s, at_b.size(), band_since_o.at(st.name));
+                fmt::print("bonds broken from B to {}: {} of {} inside the band(s) of {} ({:.1f} %)\n", st.name, share.inside,
+                           share.total, st.name, 100 * share.fraction());
+                mhbs::io::json_object sj;
+                sj.integer("broken_since_B", (long long)share.total)
+                    .integer("inside", (long long)share.inside)
+                    .number("fraction_inside", share.fraction());
+                share_json.object(std::string(1, st.name), sj);
+            }
+        }
+
         // Evolution inside and outside the band.
         mhbs::io::json_object evo_json;
         {
@@ -577,6 +600,7 @@ int main(int argc, char** argv) {
         for (std::size_t k = 0; k < notes.size(); ++k) j.string(fmt::format("note_{}", k + 1), notes[k]);
         j.object("results", by_state);
         j.object("evolution", evo_json);
+        j.object("breakage_since_B_in_band", share_json);
         j.save(out + "/bands.json");
         fmt::print("results in {}/ (bands.json, {} files of fields and pictures{})\n", out, files.size(),
                    png && mhbs::io::png_converter_available() ? ", SVG + PNG" : ", SVG");
