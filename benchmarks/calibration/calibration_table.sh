@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Tables of the calibration study from its run folders (docs/calibration.md):
 #   <res>/runs.csv       one row per run: strength, softening, dilatancy, breakage curve, failure modes
+#   <res>/halving.csv    one row per candidate, pressure and rate r whose r / 2 was run too: the
+#                        quasi-static check (peak within 5 %, residual within 10 %), on the peak q
+#                        and on the bond peak (largest q within 1 % axial strain)
 #   <res>/envelopes.csv  one row per candidate and rate: Mohr-Coulomb c and phi, peak and residual,
 #                        from the confining pressures that were run
 # usage: benchmarks/calibration/calibration_table.sh [results-dir]   (default out/calibration)
@@ -12,7 +15,7 @@ json_string() { sed -n "s/.*\"$2\": \"\([^\"]*\)\".*/\1/p" "$1" | head -1; }
 json_array() { sed -n "s/.*\"$2\": \[\([^]]*\)\].*/\1/p" "$1" | head -1 | tr -d ' '; }
 
 runs="$res/runs.csv"
-echo "post_failure,thickness,order,particles,seed,confining_mpa,rate,bonds,kn_b_min,kn_b_max,dt,peak_q_kpa,eps_peak_pct,peak_over_unbonded,q_E_over_peak,residual_q_kpa,eps_v_B_pct,eps_v_E_pct,dilative_after_B,eps_A_pct,broken_A_pct,broken_B_pct,broken_E_pct,eps_max_rate_pct,modes_t_c_st_sc_pct,peak_in_ramp,steps,wall_s" > "$runs.tmp"
+echo "post_failure,thickness,order,particles,seed,confining_mpa,rate,bonds,kn_b_min,kn_b_max,dt,peak_q_kpa,eps_peak_pct,bond_peak_kpa,eps_bond_peak_pct,peak_over_unbonded,q_E_over_peak,residual_q_kpa,eps_v_B_pct,eps_v_E_pct,dilative_after_B,eps_A_pct,broken_A_pct,broken_B_pct,broken_E_pct,eps_max_rate_pct,modes_t_c_st_sc_pct,peak_in_ramp,steps,wall_s" > "$runs.tmp"
 for s in "$res"/*/summary.json; do
     [ -f "$s" ] || continue
     dir=$(dirname "$s")
@@ -39,6 +42,7 @@ for s in "$res"/*/summary.json; do
         NR == 1 { next }
         {
             k = NR - 1; e[k] = $3; q[k] = $6; ev[k] = $7; intact[k] = $8; r[k] = $13
+            if ($3 <= 0.01 && $6 > early) { early = $6; e_early = $3 }
             mt = $9; mc = $10; mst = $11; msc = $12
         }
         function at(x,    i) { for (i = 1; i <= k; ++i) if (e[i] + 1e-9 >= x) return i; return k }
@@ -48,8 +52,8 @@ for s in "$res"/*/summary.json; do
             best = -1; ebest = 0
             for (i = 3; i <= k - 2; ++i) { m = (r[i-2] + r[i-1] + r[i] + r[i+1] + r[i+2]) / 5; if (m > best) { best = m; ebest = e[i] } }
             tot = mt + mc + mst + msc; if (tot == 0) tot = 1
-            printf "%s,%s,%s,%d,%d,%.2f,%g,%d,%.3g,%.3g,%.3g,%.1f,%.3f,%s,%.3f,%.1f,%.3f,%.3f,%s,%s,%s,%.1f,%.1f,%.3f,%.0f/%.0f/%.0f/%.0f,%s,%d,%.0f\n",
-                post, thick, order, n, seed, s3 / 1e6, rate, bonds, knmin, knmax, dt, peak / 1e3, 100 * epk,
+            printf "%s,%s,%s,%d,%d,%.2f,%g,%d,%.3g,%.3g,%.3g,%.1f,%.3f,%.1f,%.3f,%s,%.3f,%.1f,%.3f,%.3f,%s,%s,%s,%.1f,%.1f,%.3f,%.0f/%.0f/%.0f/%.0f,%s,%d,%.0f\n",
+                post, thick, order, n, seed, s3 / 1e6, rate, bonds, knmin, knmax, dt, peak / 1e3, 100 * epk, early / 1e3, 100 * e_early,
                 unb != "" ? sprintf("%.2f", peak / unb) : "", q[iE] / peak, resid / 1e3, 100 * ev[iB], 100 * ev[iE],
                 ev[iE] < ev[iB] ? "yes" : "no", iA ? sprintf("%.3f", 100 * e[iA]) : "", iA ? sprintf("%.1f", 100 * (bonds - intact[iA]) / bonds) : "",
                 100 * (bonds - intact[iB]) / bonds, 100 * (bonds - intact[iE]) / bonds, 100 * ebest,
@@ -62,7 +66,7 @@ mv "$runs.tmp" "$runs"
 # c = intercept / cos(phi); peak from peak q, residual from residual q.
 env="$res/envelopes.csv"
 echo "post_failure,thickness,order,particles,rate,pressures,c_peak_kpa,phi_peak_deg,c_residual_kpa,phi_residual_deg,c_residual_over_peak" > "$env"
-awk -F, 'NR > 1 { key = $1 "," $2 "," $3 "," $4 "," $7; n[key]++; s3[key, n[key]] = $6 * 1e3; qp[key, n[key]] = $12; qr[key, n[key]] = $16 }
+awk -F, 'NR > 1 { key = $1 "," $2 "," $3 "," $4 "," $7; n[key]++; s3[key, n[key]] = $6 * 1e3; qp[key, n[key]] = $12; qr[key, n[key]] = $18 }
     function fit(key, which,    i, x, y, sx, sy, sxx, sxy, m, b, sn, phi) {
         sx = sy = sxx = sxy = 0
         for (i = 1; i <= n[key]; ++i) {
@@ -81,6 +85,24 @@ awk -F, 'NR > 1 { key = $1 "," $2 "," $3 "," $4 "," $7; n[key]++; s3[key, n[key]
             fit(key, "r"); printf "%s,%d,%.0f,%.1f,%.0f,%.1f,%.2f\n", key, n[key], cp, pp, fit_c, fit_phi, cp != 0 ? fit_c / cp : 0
         }
     }' "$runs" | sort >> "$env"
+halv="$res/halving.csv"
+echo "post_failure,thickness,order,particles,confining_mpa,rate,peak_kpa,peak_half_kpa,peak_change_pct,bond_peak_kpa,bond_peak_half_kpa,bond_peak_change_pct,residual_kpa,residual_half_kpa,residual_change_pct,passes" > "$halv"
+awk -F, 'NR > 1 { key = $1 "," $2 "," $3 "," $4 "," $6; peak[key, $7] = $12; early[key, $7] = $14; resid[key, $7] = $18; rates[key] = rates[key] " " $7 }
+    function ch(a, b) { return 100 * (a > b ? a - b : b - a) / b }
+    END {
+        for (key in rates) {
+            n = split(rates[key], rs, " ")
+            for (i = 1; i <= n; ++i) for (j = 1; j <= n; ++j) {
+                if (rs[j] * 2 != rs[i]) continue
+                r = rs[i]; h = rs[j]
+                pc = ch(peak[key, r], peak[key, h]); bc = ch(early[key, r], early[key, h]); rc = ch(resid[key, r], resid[key, h])
+                printf "%s,%g,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%s\n", key, r, peak[key, r], peak[key, h], pc,
+                    early[key, r], early[key, h], bc, resid[key, r], resid[key, h], rc, (pc < 5 && rc < 10) ? "yes" : "no"
+            }
+        }
+    }' "$runs" | sort >> "$halv"
 column -s, -t < "$runs"
+echo
+column -s, -t < "$halv"
 echo
 column -s, -t < "$env"
