@@ -25,16 +25,16 @@ arguments make_arguments() {
     return arguments(
         "biaxial",
         "Biaxial test of a methane-hydrate-bonded DEM specimen (mhbs). Defaults: 1,500 discs (about 205 x 410 mm),\n"
-        "274 K, 10 MPa water pressure, 1 MPa confining, strain rate 0.25 1/s, sheared to 15 % axial strain. The default\n"
-        "rate is a fast-loading test: its bonded peak is 89 % above that at 0.015625 1/s, 0.0625 1/s is within about\n"
-        "20 % (docs/speed-accuracy.md); a specimen twice as high needs half the rate.",
+        "274 K, 10 MPa water pressure, 1 MPa confining, strain rate 0.0625 1/s, sheared to 15 % axial strain; bond law\n"
+        "stiff_debris + bridge (docs/calibration.md). Halving the default rate lowers the 1,500-disc peak by about 5 %\n"
+        "(--check-rate measures it); a specimen twice as high needs half the rate.",
         {
             {"temperature", "K", "temperature T (200-330 K; default 274)", false},
             {"water-pressure", "Pa", "pore water pressure sigma_w (0-100e6 Pa; default 10e6)", false},
             {"confining", "Pa", "effective confining pressure sigma_3 (default 1e6)", false},
             {"particles", "N", "number of discs; sets the specimen size at aspect 1:2 (default 1500)", false},
             {"void-ratio", "e", "target planar void ratio (0.19-1; default 0.27)", false},
-            {"strain-rate", "1/s", "axial strain rate of the shear stage (default 0.25; the source used 8.33e-4)", false},
+            {"strain-rate", "1/s", "axial strain rate of the shear stage (default 0.0625; the source used 8.33e-4)", false},
             {"max-strain", "eps", "axial strain at which shearing stops (default 0.15)", false},
             {"consolidation-rate", "1/s",
              "largest platen strain rate while consolidating (default twice --strain-rate; fix it to keep one "
@@ -52,7 +52,7 @@ arguments make_arguments() {
             {"lcr", "m", "critical bonding distance l_cr (0.6e-3 to 1.5e-3 m; default 6e-4)", false},
             {"lmin", "m", "bond thickness floor l_min of --thickness constant (0 < l_min <= l_cr; default 0.1 l_cr)", false},
             {"post-failure", "eq5a|residual_caps|stiff_debris",
-             "what a failed bond carries (spec section 4; default eq5a: nothing)", false},
+             "what a failed bond carries (spec section 4; default stiff_debris, chosen by docs/calibration.md)", false},
             {"thickness", "bridge|constant|gap_plus_bridge",
              "bond thickness l_b at formation (spec section 3; default bridge: max(gap, Eq. 7 bridge thickness))", false},
             {"bond-order", "consolidate_then_bond|bond_then_consolidate",
@@ -101,7 +101,7 @@ mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
         s.time_step.dt = a.number("dt", 0.0);
     }
     s.packing_file = a.text("packing", "");
-    s.post_failure = mhbs::contact::post_failure_from(a.text("post-failure", "eq5a"), "--post-failure");
+    s.post_failure = mhbs::contact::post_failure_from(a.text("post-failure", "stiff_debris"), "--post-failure");
     s.thickness = mhbs::contact::bond_thickness_from(a.text("thickness", "bridge"), "--thickness");
     const std::string order = a.text("bond-order", "consolidate_then_bond");
     if (order == "consolidate_then_bond") s.order = mhbs::protocol::bond_order::consolidate_then_bond;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: a biaxial test of an MH-bonded specimen on built-in defaults (1,500 discs,
-# 274 K, 10 MPa water pressure, 1 MPa confining, strain rate 0.25 1/s, to 15 % axial strain).
+# 274 K, 10 MPa water pressure, 1 MPa confining, strain rate 0.0625 1/s, to 15 % axial strain).
 # Extra arguments go to the biaxial program (see: build/examples/biaxial --help).
 set -euo pipefail
 cd "$(dirname "$0")/.."

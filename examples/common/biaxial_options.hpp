@@ -14,7 +14,7 @@ namespace mhbs_examples {
 /// Defaults that biaxial's --preset changes.
 struct biaxial_defaults {
     long long particles = 1500;
-    double strain_rate = 0.25, dt_safety = 0.8, density_scaling = 1.0;
+    double strain_rate = 0.0625, dt_safety = 0.8, density_scaling = 1.0;
 };
 
 /// Specimen size and seed, (T, sigma_w, sigma_3), shear rate and extent, history interval, time

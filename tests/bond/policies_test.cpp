@@ -98,9 +98,9 @@ TEST_CASE("bond policies: names parse and bad values are refused", "[bond][polic
     auto p = round_bond();
     p.after = post_failure(7);
     CHECK_THROWS_WITH(p.validate(), Catch::Contains("bond.after"));
-    // The defaults are the revised spec's: eq5a and bridge.
+    // The defaults the calibration study chose (docs/calibration.md): stiff_debris and bridge.
     const hb::parameters d;
-    CHECK(d.after == post_failure::eq5a);
+    CHECK(d.after == post_failure::stiff_debris);
     CHECK(d.thickness == bond_thickness::bridge);
 }
 

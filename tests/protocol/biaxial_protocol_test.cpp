@@ -141,9 +141,7 @@ TEST_CASE("consolidation brings platens and membranes to sigma_3", "[protocol][c
 
 TEST_CASE("bonded shear peaks earlier and above the unbonded specimen, then dilates", "[protocol][shear]") {
     // 300 discs at 2 1/s: a fast test, so only the ordering is asserted (the calibration study,
-    // docs/calibration.md, measures the quasi-static numbers). Under eq5a the broken bonds carry
-    // nothing, so the bonded specimen keeps its frictional strength after the peak: no large
-    // softening here (it was 0.8 peak under stiff_debris, a dynamic artefact).
+    // docs/calibration.md, measures the quasi-static numbers).
     const auto& bonded = run(274, 10e6, true);
     const auto& unbonded = run(274, 10e6, false);
     INFO("bonded peak " << bonded.peak_q << " Pa at " << bonded.eps_a_at_peak << ", unbonded peak " << unbonded.peak_q

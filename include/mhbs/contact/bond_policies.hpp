@@ -17,14 +17,14 @@ namespace mhbs::contact {
 
 /// What a bond carries after it fails (spec section 4, "after failure").
 enum class post_failure : std::uint8_t {
-    eq5a = 0,           // default: Fn_b = 0, so the residual caps vanish; the particle part goes on alone
+    eq5a = 0,           // Fn_b = 0, so the residual caps vanish; the particle part goes on alone
     residual_caps = 1,  // as eq5a, and while the discs touch the particle caps use mu_b and beta_b
-    stiff_debris = 2,   // the first default: compression at kn_b with mu_b / beta_b caps
+    stiff_debris = 2,   // default (calibrated): compression at kn_b with mu_b / beta_b caps
 };
 
 /// How thick a bond is at formation (spec section 3, "bond thickness l_b").
 enum class bond_thickness : std::uint8_t {
-    bridge = 0,           // default: l_b = max(gap, t0), t0 the Eq. 7 bridge's mean thickness
+    bridge = 0,           // default (calibrated): l_b = max(gap, t0), t0 the Eq. 7 bridge's mean thickness
     constant = 1,         // l_b = max(gap, l_min)
     gap_plus_bridge = 2,  // l_b = gap + t0
 };

@@ -67,12 +67,14 @@ struct hydrate_bond {
         double l_cr = 6.0e-4;  // critical bonding distance (m), Table 3
         double l_min = 6.0e-5; // smallest bond thickness (m) of the `constant` thickness policy
         envelope_parameters envelope = envelope_parameters_from_lcr(6.0e-4);
-        post_failure after = post_failure::eq5a;       // spec section 4 default
-        bond_thickness thickness = bond_thickness::bridge;  // spec section 3 default
+        // Defaults from the calibration study (docs/calibration.md): the spec named eq5a first, but
+        // under it the bonded peak stays 1.27x the unbonded one at 1 MPa and falls below it at 2 MPa.
+        post_failure after = post_failure::stiff_debris;
+        bond_thickness thickness = bond_thickness::bridge;
 
         /// Bond parameters for a hydrate state; l_min < 0 picks 0.1 l_cr (used by `constant` only).
         static parameters from(const mh_properties& hydrate, double l_cr = 6.0e-4, double beta_b = 1.0,
-                               double l_min = -1.0, double mu_b = 0.5, post_failure after = post_failure::eq5a,
+                               double l_min = -1.0, double mu_b = 0.5, post_failure after = post_failure::stiff_debris,
                                bond_thickness thickness = bond_thickness::bridge) {
             parameters p;
             p.E = hydrate.E;

@@ -43,8 +43,8 @@ struct biaxial_settings {
     bool bonds = true;
     side_choice sides = side_choice::membrane;  // recorded in summary.json; picks the test type
 
-    double strain_rate = 0.25;     // axial strain rate during shear (1/s); the source used 8.33e-4.
-                                   // 1 1/s raised the bonded peak by ~90 % (docs/speed-accuracy.md)
+    double strain_rate = 0.0625;   // axial strain rate during shear (1/s); the source used 8.33e-4.
+                                   // Halving it moves the 1,500-disc peak by 5 % (docs/calibration.md)
     double max_strain = 0.15;      // end of shear (axial strain)
     double sample_strain = 1.0e-4; // one history row per this much axial strain (resolves a peak at 0.02 %)
     double ramp_strain = 5.0e-4;   // the platen reaches full speed after this much axial strain
@@ -54,7 +54,7 @@ struct biaxial_settings {
     double rolling_beta = 0.5;                       // beta_p (Table 3)
     double l_cr = 6.0e-4, beta_b = 1.0, l_min = -1.0, mu_b = 0.5;  // bond (Table 3); l_min < 0: 0.1 l_cr
     // The open choices of the bond law (spec sections 3, 4), defaults from docs/calibration.md.
-    contact::post_failure post_failure = contact::post_failure::eq5a;
+    contact::post_failure post_failure = contact::post_failure::stiff_debris;
     contact::bond_thickness thickness = contact::bond_thickness::bridge;
     bond_order order = bond_order::consolidate_then_bond;
     double membrane_spring = 6.0e6;                  // tension-only link stiffness (N/m)
