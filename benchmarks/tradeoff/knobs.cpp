@@ -92,7 +92,7 @@ arguments make_arguments() {
             {"confining", "Pa", "effective confining pressure sigma_3 (default 1e6)", false},
             {"particles", "N", "number of discs (default 1500)", false},
             {"void-ratio", "e", "target planar void ratio (default 0.27)", false},
-            {"strain-rate", "1/s", "axial strain rate of the shear stage (default 0.25)", false},
+            {"strain-rate", "1/s", "axial strain rate of the shear stage (default 0.0625)", false},
             {"max-strain", "eps", "axial strain at which shearing stops (default 0.15)", false},
             {"sample-strain", "eps", "axial strain between history rows (default 1e-4)", false},
             {"dt-safety", "f", "automatic time step as this fraction of dt_crit (default 0.8)", false},
