@@ -216,15 +216,13 @@ public:
 private:
     template <class Log>
     void form_bonds(biaxial_simulation& sim, biaxial_result& res, double solid, Log& log) const {
-        {
-            res.bonds_initial = std::int64_t(sim.form_bonds());
-            bond_statistics(sim, res, sim.boundary().specimen_area() - solid);
-            log("bonds", fmt::format("{} bonds formed (L = {:.5g}, E = {:.4g} MPa, sigma_c = {:.4g} MPa, sigma_t = {:.4g} "
-                                     "MPa), kn_b from {:.3g} to {:.3g} N/m, S_MH = {:.3f}; dt = {:.4g} s",
-                                     res.bonds_initial, hydrate_.L, hydrate_.E / 1e6, hydrate_.sigma_c / 1e6,
-                                     hydrate_.sigma_t / 1e6, res.bond_stiffness_min, res.bond_stiffness_max,
-                                     res.saturation, sim.dt()));
-        }
+        res.bonds_initial = std::int64_t(sim.form_bonds());
+        bond_statistics(sim, res, sim.boundary().specimen_area() - solid);
+        log("bonds", fmt::format("{} bonds formed (L = {:.5g}, E = {:.4g} MPa, sigma_c = {:.4g} MPa, sigma_t = {:.4g} "
+                                 "MPa), kn_b from {:.3g} to {:.3g} N/m, S_MH = {:.3f}; dt = {:.4g} s",
+                                 res.bonds_initial, hydrate_.L, hydrate_.E / 1e6, hydrate_.sigma_c / 1e6,
+                                 hydrate_.sigma_t / 1e6, res.bond_stiffness_min, res.bond_stiffness_max,
+                                 res.saturation, sim.dt()));
     }
 
     boundary_type make_boundary(const packing& discs, double r_min) const {
