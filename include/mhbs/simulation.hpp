@@ -21,12 +21,12 @@
 #include <cstdint>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "mhbs/boundary/concepts.hpp"
-#include "mhbs/contact/bond_log.hpp"
 #include "mhbs/contact/concepts.hpp"
 #include "mhbs/contact/kinematics.hpp"
 #include "mhbs/core/contact_store.hpp"
@@ -67,7 +67,7 @@ public:
         typename neighbour_search::parameters neighbours{};
         time_step_settings time_step{};
         double density = 2600.0;  // solid density rho_s (kg/m^3), Table 3
-        int threads = 0;          // OpenMP threads; 0 keeps the runtime's default
+        int threads = 0;          // OpenMP threads of this simulation's work; 0 keeps the runtime's default
         std::size_t parallel_min_items = parallel_threshold;  // smaller loops run on one thread
 
         void validate() const {
@@ -85,13 +85,11 @@ public:
         settings_.validate();
         boundary_.validate();
         validate_discs(discs);
-#ifdef _OPENMP
-        if (settings_.threads > 0) omp_set_num_threads(settings_.threads);
-#endif
+        const thread_scope threads(settings_.threads);
         particles_.reserve(discs.size());
         for (std::size_t k = 0; k < discs.size(); ++k)
             particles_.add(discs.x[k], discs.y[k], discs.r[k], settings_.density);
-        if (settings_.time_step.density_scaling != 1.0) particles_.scale_inertia(settings_.time_step.density_scaling);
+        if (settings_.time_step.density_scaling != 1.0) particles_.scale_mass_and_inertia(settings_.time_step.density_scaling);
         r_min_ = discs.size() ? *std::min_element(discs.r.begin(), discs.r.end()) : 1.0;
         check_overlaps();
         dt_ = settings_.time_step.mode == time_step_mode::automatic ? 0.0 : settings_.time_step.dt;
@@ -104,9 +102,12 @@ public:
     // --- running ---------------------------------------------------------------------------
 
     void step() {
+        const thread_scope threads(settings_.threads);
         if (needs_rebuild()) rebuild();
         compute_contact_forces();
-        if constexpr (contact_law::has_bond) collect_bond_failures();
+        if constexpr (contact_law::has_bond)
+            contact_law::log_failures(bonds_, contacts_.history_columns().data(), contacts_.i.data(), contacts_.j.data(),
+                                      contacts_.size(), steps_, time_);
         gather_forces();
         boundary_.apply(particles_);
         const auto report = integrate();
@@ -119,6 +120,7 @@ public:
     }
 
     void run(std::int64_t n) {
+        const thread_scope threads(settings_.threads);
         for (std::int64_t k = 0; k < n; ++k) step();
     }
 
@@ -164,32 +166,33 @@ public:
         return (unbalanced / double(particles_.size())) / (carried / double(loaded));
     }
 
-    // --- bonds (only in scenes with a bond part) -------------------------------------------
+    // --- bonds (only in scenes whose law has a bond part) -----------------------------------
 
-    /// Forms bonds on every pair with a gap below l_cr, touching pairs included (spec section 3).
-    /// Call once, after consolidation; returns the number formed.
+    /// Forms bonds on every pair the law's bond part accepts within its reach (for the hydrate
+    /// bond: a gap below l_cr, touching pairs included, spec section 3). Call once, after
+    /// consolidation; returns the number formed.
     std::size_t form_bonds()
         requires(contact_law::has_bond)
     {
-        using bond = typename contact_law::bond_part;
         // Bonds form once per run (spec section 3); a second call would re-bond pairs whose bond
         // already failed and was deleted.
         if (bonds_formed_)
             throw simulation_error(steps_, "form_bonds() was already called; bonds never form later in a run");
         bonds_formed_ = true;
-        rebuild(settings_.contact.bond.l_cr);
+        const thread_scope threads(settings_.threads);
+        rebuild(contact_law::reach(settings_.contact));
         auto h = contacts_.history_columns();
         std::size_t formed = 0;
         for (std::size_t k = 0; k < contacts_.size(); ++k)
-            formed += bond::form(settings_.contact.bond, kinematics(contacts_.i[k], contacts_.j[k]),
-                                 h.data() + contact_law::bond_offset, k);
+            formed += contact_law::form(settings_.contact, kinematics(contacts_.i[k], contacts_.j[k]), h.data(), k);
         bonds_.formed += formed;
         update_time_step();
         check_fixed_step();
         return formed;
     }
 
-    [[nodiscard]] const contact::bond_log& bonds() const noexcept
+    /// The bond part's failure log.
+    [[nodiscard]] const typename contact_law::failure_log& bonds() const noexcept
         requires(contact_law::has_bond)
     {
         return bonds_;
@@ -205,18 +208,23 @@ public:
     [[nodiscard]] std::size_t intact_bonds() const noexcept
         requires(contact_law::has_bond)
     {
-        const auto* st = contacts_.history[contact_law::bond_offset + contact_law::bond_part::state].data();
-        std::size_t n = 0;
-        for (std::size_t k = 0; k < contacts_.size(); ++k) n += st[k] == scalar(1);
-        return n;
+        return contact_law::count_intact(contacts_.history_columns().data(), contacts_.size());
+    }
+
+    /// Contact row k's bond as typed values (state, failure mode, stiffness, width).
+    [[nodiscard]] auto bond_at(std::size_t k) const noexcept
+        requires(contact_law::has_bond)
+    {
+        return contact_law::bond_at(contacts_.history_columns().data(), k);
     }
 
     /// Rebuilds contacts now with a wider margin (e.g. to find pairs across a gap for bonding).
     void rebuild(double extra_margin = 0.0) {
+        const thread_scope threads(settings_.threads);
         const double margin = settings_.neighbours.skin + extra_margin;
         neighbour_search::candidates(particles_, boundary_, margin, candidates_);
         contacts_.rebuild(candidates_, particles_.size(), [this](std::size_t c) {
-            return contact_law::keeps_alive(cold_history().data(), c);
+            return contact_law::keeps_alive(std::as_const(contacts_).history_columns().data(), c);
         });
         boundary_.rebuild(particles_, margin);
         travel_bound_ = 0.0;
@@ -238,10 +246,7 @@ private:
     std::int64_t steps_ = 0, rebuilds_ = 0;
     bool force_rebuild_ = false;
     bool bonds_formed_ = false;
-    struct no_log {};
-    [[no_unique_address]] std::conditional_t<contact_law::has_bond, contact::bond_log, no_log> bonds_;
-
-    auto cold_history() const noexcept { return contacts_.history_columns(); }
+    [[no_unique_address]] typename contact_law::failure_log bonds_;
 
     static void validate_discs(const packing& d) {
         if (d.x.size() != d.r.size() || d.y.size() != d.r.size())
@@ -346,18 +351,6 @@ MHBS_OMP(omp simd)
         }
     }
 
-    void collect_bond_failures() {
-        using bond = typename contact_law::bond_part;
-        auto* mode = contacts_.history[contact_law::bond_offset + bond::mode].data();
-        for (std::size_t k = 0; k < contacts_.size(); ++k) {
-            if (!(mode[k] < scalar(0))) continue;
-            mode[k] = -mode[k];
-            const auto failure = static_cast<contact::bond_failure>(int(mode[k]));
-            ++bonds_.broken[std::size_t(failure)];
-            bonds_.events.push_back({contacts_.i[k], contacts_.j[k], failure, steps_, time_, bonds_.tag});
-        }
-    }
-
     void gather_forces() {
         auto& p = particles_;
         const auto& c = contacts_;
@@ -441,14 +434,12 @@ MHBS_OMP(omp parallel for schedule(static, 1) reduction(max : fastest2) reductio
             }
         }
         boundary_.add_stiffness(p, stiffness_.kx, stiffness_.ky, stiffness_.kr);
-        const auto& part = law.particle;
+        const auto one = contact_law::single_contact_stiffness(law, 1.0);
         critical_ = critical_time_step(
             stiffness_, n, [&](std::size_t q) { return p.mass(q); }, [&](std::size_t q) { return p.inertia(q); },
-            std::max(part.kn, part.ks), [&](std::size_t q) {
-                double km = 0;
-                if constexpr (contact_law::has_rolling)
-                    km = contact_law::rolling_part::stiffness(law.rolling, part.kn, double(p.r[q]));
-                return part.ks * double(p.r[q]) * p.r[q] + km;
+            std::max(one.kn, one.ks), [&](std::size_t q) {
+                const auto s = contact_law::single_contact_stiffness(law, double(p.r[q]));
+                return s.ks * double(p.r[q]) * p.r[q] + s.km;
             });
         if constexpr (requires(const boundary_type& b) { b.critical_time_step(); }) {
             const critical_step own = boundary_.critical_time_step();

@@ -111,9 +111,9 @@ TEST_CASE("nearly no hydrate (L -> 0+) gives finite forces everywhere", "[bond][
                 }
             }
             // Eq. 9c, 9d themselves: finite and non-negative in both precisions.
-            const double rs = mhbs::shear_resistance<double>(fn, N.R_tb, N.R_cb, p.mu_b, N.env.g_s, N.env.f_s);
-            const double rr = mhbs::rolling_resistance<double>(fn, N.R_tb, N.R_cb, N.B, N.env.g_r, N.env.f_r);
-            const float rsf = mhbs::shear_resistance<float>(float(fn), float(N.R_tb), float(N.R_cb),
+            const double rs = mhbs::bond_shear_resistance<double>(fn, N.R_tb, N.R_cb, p.mu_b, N.env.g_s, N.env.f_s);
+            const double rr = mhbs::bond_rolling_resistance<double>(fn, N.R_tb, N.R_cb, N.B, N.env.g_r, N.env.f_r);
+            const float rsf = mhbs::bond_shear_resistance<float>(float(fn), float(N.R_tb), float(N.R_cb),
                                                              float(p.mu_b), float(N.env.g_s), float(N.env.f_s));
             REQUIRE(std::isfinite(rs));
             REQUIRE(std::isfinite(rr));

@@ -126,6 +126,9 @@ TEST_CASE("pure compression breaks at Fn_b = R_cb; the debris carries compressio
     CHECK(rig.sim().bonds().events[0].step == failing_step);
     CHECK(rig.sim().bonds().broken[std::size_t(bond_failure::compression)] == 1);
     CHECK(rig.state() == bond_state::debris);
+    // The typed view of the row: the failure mode stays recorded (bonds never re-form on it).
+    CHECK(rig.sim().bond_at(0).state == bond_state::debris);
+    CHECK(rig.sim().bond_at(0).mode == bond_failure::compression);
     // Debris (spec choice): Fn_b = max(0, kn_b un_b), so the failure step still carries 18007.5 N.
     CHECK(bond_fn(rig, un) == Approx(N.kn * k_fail * du).epsilon(1e-8));
     // Further compression: the debris has no normal cap.

@@ -18,7 +18,10 @@ using mhbs::contact::rolling_law;
 static_assert(frictional_law::history_size == 1, "frictional law keeps Fs_p only");
 static_assert(rolling_law::history_size == 2, "rolling law keeps Fs_p and M_p");
 static_assert(bonded_law::history_size == 2 + hb::history_size, "bonded law adds exactly the bond columns");
-static_assert(hb::history_size == 7, "state, un0, kn, width, fs, m, mode");
+static_assert(hb::history_size == 8, "state, un0, kn, width, fs, m, mode, step event");
+static_assert(hb::columns[0].name == "bond_state" && hb::columns[0].type == mhbs::contact::column_type::code);
+static_assert(bonded_law::columns.size() == 10 && bonded_law::columns[0].name == "fs_p" && bonded_law::columns[1].name == "m_p" &&
+              bonded_law::columns[2].name == "bond_state");
 static_assert(bonded_law::bond_offset == 2);
 static_assert(!frictional_law::has_bond && !rolling_law::has_bond && bonded_law::has_bond);
 static_assert(!frictional_law::has_rolling && rolling_law::has_rolling && bonded_law::has_rolling);
@@ -36,7 +39,7 @@ TEST_CASE("laws without a bond part have no bond columns", "[bond][layout]") {
     // Runtime mirror of the static_asserts above, so the numbers appear in the test report.
     CHECK(frictional_law::history_size == 1);
     CHECK(rolling_law::history_size == 2);
-    CHECK(bonded_law::history_size == 9);
+    CHECK(bonded_law::history_size == 10);
     CHECK_FALSE(frictional_law::has_bond);
     CHECK(bonded_law::has_bond);
     mhbs::frictional_scene<double>::contacts_type plain;

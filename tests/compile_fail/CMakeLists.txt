@@ -22,6 +22,17 @@ foreach(entry IN LISTS mhbs_compile_fail_slots)
     LABELS compile_fail)
 endforeach()
 
+# One member missing from an otherwise complete law: the message names the concept and the
+# compiler's note names the missing function.
+add_executable(compile_fail_bad_contact_law_stiffness EXCLUDE_FROM_ALL bad_contact_law_stiffness.cpp)
+target_link_libraries(compile_fail_bad_contact_law_stiffness PRIVATE mhbs::mhbs mhbs_own_flags)
+add_test(NAME compile_fail.bad_contact_law_stiffness
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target compile_fail_bad_contact_law_stiffness)
+set_tests_properties(compile_fail.bad_contact_law_stiffness PROPERTIES
+  PASS_REGULAR_EXPRESSION "Config::contact_law does not satisfy mhbs::contact::ContactLaw.*L::stiffness"
+  RESOURCE_LOCK mhbs_build_tree
+  LABELS compile_fail)
+
 add_executable(compile_fail_good_policy EXCLUDE_FROM_ALL good_policy.cpp)
 target_link_libraries(compile_fail_good_policy PRIVATE mhbs::mhbs mhbs_own_flags)
 add_test(NAME compile_fail.good_policy

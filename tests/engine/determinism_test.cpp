@@ -59,3 +59,33 @@ TEST_CASE("state hash after 2,000 steps of 5,000 discs is the same for 1 and 2 t
     omp_set_num_threads(default_threads);
 #endif
 }
+
+TEST_CASE("a simulation's thread count applies to its own work and leaves the host's OpenMP setting alone",
+          "[engine][threads]") {
+#ifdef _OPENMP
+    const int host = omp_get_max_threads();
+    const int own = host == 2 ? 3 : 2;  // any count other than the host's
+    const auto discs = engine_test::random_packing(500, 3e-3, 4.45e-3, 7);
+    spec_scene::settings s;
+    s.threads = own;
+    s.parallel_min_items = 0;
+    const double margin = 5e-3;
+    spec_scene sim(s, mhbs::boundary::rigid_walls::box(-margin, -margin, discs.box_x1 + margin, discs.box_y1 + margin),
+                   discs);
+    CHECK(omp_get_max_threads() == host);  // the constructor rebuilt contacts under its own count
+    int seen = 0;
+    {
+        // Inside the scope the simulation's own count is what a parallel region gets.
+        const mhbs::thread_scope scope(own);
+#pragma omp parallel
+#pragma omp single
+        seen = omp_get_num_threads();
+    }
+    CHECK(seen == own);
+    sim.run(20);
+    sim.rebuild();
+    CHECK(omp_get_max_threads() == host);
+#else
+    WARN("built without OpenMP: the thread-scope test has nothing to check and is skipped");
+#endif
+}

@@ -20,11 +20,11 @@ const mhbs::envelope_parameters shape = mhbs::envelope_parameters_from_lcr(6e-4)
 
 template <class S>
 S shear(double Fn) {
-    return mhbs::shear_resistance<S>(S(Fn), S(R_tb), S(R_cb), S(mu_b), S(shape.g_s), S(shape.f_s));
+    return mhbs::bond_shear_resistance<S>(S(Fn), S(R_tb), S(R_cb), S(mu_b), S(shape.g_s), S(shape.f_s));
 }
 template <class S>
 S rolling(double Fn) {
-    return mhbs::rolling_resistance<S>(S(Fn), S(R_tb), S(R_cb), S(B), S(shape.g_r), S(shape.f_r));
+    return mhbs::bond_rolling_resistance<S>(S(Fn), S(R_tb), S(R_cb), S(B), S(shape.g_r), S(shape.f_r));
 }
 
 }  // namespace
@@ -135,13 +135,13 @@ TEST_CASE("envelope sweep: finite everywhere, float agrees with double", "[hydra
 TEMPLATE_TEST_CASE("no hydrate: R_tb + R_cb = 0 gives zero resistances, no NaN", "[hydrate][envelope]", float, double) {
     using S = TestType;
     for (const S Fn : {S(-1), S(0), S(1e3)}) {
-        const S s = mhbs::shear_resistance<S>(Fn, S(0), S(0), S(0.5), S(2.14), S(0.975));
-        const S r = mhbs::rolling_resistance<S>(Fn, S(0), S(0), S(3.8e-3), S(3.054), S(0.761));
+        const S s = mhbs::bond_shear_resistance<S>(Fn, S(0), S(0), S(0.5), S(2.14), S(0.975));
+        const S r = mhbs::bond_rolling_resistance<S>(Fn, S(0), S(0), S(3.8e-3), S(3.054), S(0.761));
         CHECK(s == S(0));
         CHECK(r == S(0));
     }
     // Compression-only strength (R_tb = 0): at Fn_b = 0, x = 0, the resistances vanish.
-    CHECK(mhbs::shear_resistance<S>(S(0), S(0), S(1e4), S(0.5), S(2.14), S(0.975)) < S(1e-30));
+    CHECK(mhbs::bond_shear_resistance<S>(S(0), S(0), S(1e4), S(0.5), S(2.14), S(0.975)) < S(1e-30));
 }
 
 TEST_CASE("l_cr outside [0.6, 1.5] mm is refused", "[hydrate][envelope][validation]") {

@@ -1,5 +1,5 @@
-// Cold record of bond failures: which pair broke, how, when. Filled by a serial scan after the
-// force loop (in contact order, so deterministic); exists only in scenes with a bond part.
+// Cold record of bond failures: which pair broke, how, when. The hydrate bond's failure-log
+// policy: filled by a serial scan after the force loop (in contact order, so deterministic).
 #pragma once
 
 #include <array>
@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "mhbs/contact/hydrate_bond.hpp"
+#include "mhbs/contact/bond_state.hpp"
 
 namespace mhbs::contact {
 
@@ -27,6 +27,11 @@ struct bond_log {
 
     [[nodiscard]] std::int64_t broken_total() const noexcept {
         return broken[1] + broken[2] + broken[3] + broken[4];
+    }
+
+    void record(std::uint32_t i, std::uint32_t j, bond_failure mode, std::int64_t step, double time) {
+        ++broken[std::size_t(mode)];
+        events.push_back({i, j, mode, step, time, tag});
     }
 };
 

@@ -1,14 +1,17 @@
 // Composer of a contact law from its parts (spec Eq. 2: total = particle part + bond part).
 //
-// The parts are fixed at compile time. Each declares how many scalar history columns it needs;
+// The parts are fixed at compile time. Each declares its history columns (history_column.hpp);
 // the composer hands each part its own slice of the contact store's columns, and `if constexpr`
-// removes an empty part's code entirely. Kinematics come in by const reference and each part
+// removes an empty part's code entirely. Everything the engine asks of a law goes through this
+// composer (the ContactLaw concept lists it), so the engine never names a part's column. Kinematics come in by const reference and each part
 // returns a small result: no shared mutable state between parts.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "mhbs/contact/concepts.hpp"
+#include "mhbs/contact/history_column.hpp"
 #include "mhbs/contact/kinematics.hpp"
 #include "mhbs/contact/linear_coulomb.hpp"
 #include "mhbs/contact/no_bond.hpp"
@@ -16,6 +19,19 @@
 #include "mhbs/contact/rolling_resistance.hpp"
 
 namespace mhbs::contact {
+
+namespace detail {
+struct no_failure_log {};
+template <class Bond>
+struct failure_log_of {
+    using type = no_failure_log;
+};
+template <class Bond>
+    requires requires { typename Bond::failure_log; }
+struct failure_log_of<Bond> {
+    using type = typename Bond::failure_log;
+};
+}  // namespace detail
 
 template <ParticlePart Particle, RollingPart Rolling = no_rolling, BondPart Bond = no_bond>
 struct contact_law {
@@ -30,6 +46,11 @@ struct contact_law {
     static constexpr std::size_t history_size = bond_offset + Bond::history_size;
     static_assert(has_rolling == (Rolling::history_size > 0),
                   "a rolling part keeps its moment in history; an empty one has none");
+    static constexpr auto columns = concat_columns(Particle::columns, Rolling::columns, Bond::columns);
+    static_assert(columns.size() == history_size, "every history column is declared");
+
+    /// The failure log of the bond part, or an empty one.
+    using failure_log = typename detail::failure_log_of<Bond>::type;
 
     struct parameters {
         typename Particle::parameters particle{};
@@ -53,7 +74,7 @@ struct contact_law {
     }
 
     /// A bond part that splits its work into a vectorisable pass and a rare exact pass.
-    static constexpr bool has_deferred_bond = requires { Bond::envelope_pending; };
+    static constexpr bool has_deferred_bond = requires { requires Bond::deferred; };
 
     /// Pass 1 of evaluate() for a deferred bond: the same force, except that a row left pending
     /// (Bond::pending) lacks its bond part until resolve() returns it.
@@ -101,6 +122,53 @@ struct contact_law {
     static bool keeps_alive(const S* const* h, std::size_t c) noexcept {
         if constexpr (has_bond) return Bond::keeps_alive(h + bond_offset, c);
         else return false;
+    }
+
+    /// How far past touching a pair's history reaches (the bond part's bonding distance).
+    static double reach(const parameters& p) noexcept {
+        if constexpr (has_bond) return Bond::reach(p.bond);
+        else return 0.0;
+    }
+
+    /// The one contact every disc is assumed to have for the time-step bound (spec section 6):
+    /// the particle part, plus rolling at the disc's radius r.
+    static contact_stiffness single_contact_stiffness(const parameters& p, double r) noexcept {
+        contact_stiffness s{p.particle.kn, p.particle.ks, 0.0};
+        if constexpr (has_rolling) s.km = Rolling::stiffness(p.rolling, p.particle.kn, r);
+        return s;
+    }
+
+    // --- bond part (scenes with one) ----------------------------------------------------------
+
+    /// Forms a bond on row c where the part's rule allows; returns whether it did.
+    template <class S>
+    static bool form(const parameters& p, const contact_kinematics<S>& k, S* const* h, std::size_t c) noexcept
+        requires(has_bond)
+    {
+        return Bond::form(p.bond, k, h + bond_offset, c);
+    }
+
+    template <class S>
+    static void log_failures(failure_log& log, S* const* h, const std::uint32_t* i, const std::uint32_t* j,
+                             std::size_t rows, std::int64_t step, double time)
+        requires(has_bond)
+    {
+        Bond::log_failures(log, h + bond_offset, i, j, rows, step, time);
+    }
+
+    template <class S>
+    static std::size_t count_intact(const S* const* h, std::size_t rows) noexcept
+        requires(has_bond)
+    {
+        return Bond::count_intact(h + bond_offset, rows);
+    }
+
+    /// Row c's bond as typed values.
+    template <class S>
+    static auto bond_at(const S* const* h, std::size_t c) noexcept
+        requires(has_bond)
+    {
+        return Bond::view_of(h + bond_offset, c);
     }
 
 private:

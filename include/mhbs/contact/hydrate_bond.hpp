@@ -19,8 +19,11 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "mhbs/contact/bond_log.hpp"
 #include "mhbs/contact/bond_policies.hpp"
+#include "mhbs/contact/bond_state.hpp"
 #include "mhbs/contact/contact_law.hpp"
+#include "mhbs/contact/history_column.hpp"
 #include "mhbs/contact/kinematics.hpp"
 #include "mhbs/contact/result.hpp"
 #include "mhbs/core/error.hpp"
@@ -29,23 +32,10 @@
 
 namespace mhbs::contact {
 
-/// Failure modes of a bond (spec section 4), in the order the counters are reported.
-enum class bond_failure : std::uint8_t {
-    none = 0,
-    tension = 1,             // Fn_b < -R_tb
-    compression = 2,         // Fn_b > R_cb
-    shear_tension = 3,       // Eq. 8b with Fn_b < 0
-    shear_compression = 4,   // Eq. 8b with Fn_b >= 0
-};
-
-/// Bond state stored per contact. `debris` exists only under post_failure::stiff_debris and
-/// `roughened` (a failed bond whose discs still touch) only under post_failure::residual_caps.
-enum class bond_state : std::uint8_t { none = 0, intact = 1, debris = 2, roughened = 3 };
-
 struct hydrate_bond {
     static constexpr bool enabled = true;
 
-    // History columns (all scalars, so they share the store's layout and merge code).
+    // History columns, one SoA slice each (history_column.hpp).
     enum column : std::size_t {
         state = 0,   // bond_state
         un0,         // u_n at formation (negative across a gap), Eq. 5d
@@ -53,10 +43,22 @@ struct hydrate_bond {
         width,       // B = beta_b r, Eq. 6
         fs,          // Fs_b, Eq. 5b
         m,           // M_b, Eq. 5c
-        mode,        // bond_failure; negative while the failure is not yet logged
+        mode,        // bond_failure once failed
+        event,       // bond_step_event of the current step
         count
     };
+    static constexpr std::array<history_column, count> columns{{{"bond_state", column_type::code},
+                                                                {"un0", column_type::real},
+                                                                {"kn_b", column_type::real},
+                                                                {"width_b", column_type::real},
+                                                                {"fs_b", column_type::real},
+                                                                {"m_b", column_type::real},
+                                                                {"failure_mode", column_type::code},
+                                                                {"step_event", column_type::code}}};
     static constexpr std::size_t history_size = count;
+
+    /// The failure-log policy of this bond law.
+    using failure_log = bond_log;
 
     struct parameters {
         double E = 0.0;        // bond modulus (Pa), Eq. 11a
@@ -112,6 +114,9 @@ struct hydrate_bond {
         }
     };
 
+    /// How far past touching a pair can bond: l_cr (spec section 3).
+    static double reach(const parameters& p) noexcept { return p.l_cr; }
+
     /// Bond thickness l_b at formation (spec section 3 policies); r is the pair's common radius.
     static double thickness(const parameters& p, double un_at_formation, double r) noexcept {
         const double gap = std::max(0.0, -un_at_formation);
@@ -133,7 +138,7 @@ struct hydrate_bond {
         // No hydrate (L <= 0) or no strength (the density term of Eq. 11 can vanish): no bond.
         if (!(p.E > 0.0) || !(p.sigma_c > 0.0) || !(-double(k.un) < p.l_cr)) return false;
         const double b = p.beta_b * double(k.r_common);
-        h[state][c] = S(double(bond_state::intact));
+        h[state][c] = code_value<S>(bond_state::intact);
         h[un0][c] = k.un;
         h[width][c] = S(b);
         h[kn][c] = S(b * p.E / thickness(p, double(k.un), double(k.r_common)));
@@ -143,10 +148,8 @@ struct hydrate_bond {
         return true;
     }
 
-    /// Mode-column mark of a row whose bond pass 1 took as holding without evaluating Eq. 9: its
-    /// trial forces lie outside the cheap inner ellipse, so resolve() must decide. Positive, so the
-    /// failure log (negative modes) never reads it.
-    static constexpr double envelope_pending = 8.0;
+    /// This part splits its work into a vectorisable pass and a rare exact pass (pending rows).
+    static constexpr bool deferred = true;
 
     /// Exact bond force and history update of row c (pass 1, then pass 2 if marked).
     template <class S>
@@ -165,9 +168,9 @@ struct hydrate_bond {
     static contact_force<S> apply_deferred(const parameters& p, const contact_kinematics<S>& k, S* const* h,
                                            std::size_t c) noexcept {
         const S st = h[state][c];
-        const bool intact = st == S(1);
-        const bool debris = st == S(2);
-        const bool roughened = st == S(3);
+        const bool intact = st == code_value<S>(bond_state::intact);
+        const bool debris = st == code_value<S>(bond_state::debris);
+        const bool roughened = st == code_value<S>(bond_state::roughened);
         const S kn_b = h[kn][c];
         const S ks_b = kn_b / S(1.5);                 // Eq. 6b
         const S b = h[width][c];
@@ -192,7 +195,7 @@ struct hydrate_bond {
         // Bitwise & and | on the bools: && and || become selects GCC 12 cannot vectorise here.
         const bool failed = intact & (fails_tension | fails_compression);
         const bool is_pending = intact & !failed & !surely_holds;
-        const S failure = fails_tension ? S(double(bond_failure::tension)) : S(double(bond_failure::compression));
+        const S failure = fails_tension ? code_value<S>(bond_failure::tension) : code_value<S>(bond_failure::compression);
         const bool holds = intact & !failed;
 
         // After failure (spec section 4); the policy is the same for every row.
@@ -206,8 +209,12 @@ struct hydrate_bond {
         const bool stays_rough = rough & (roughened | failed) & (k.un >= S(0));
         const contact_force<S> rest = debris_force(p, b, fn_trial, fs_trial, m_trial);
 
-        h[mode][c] = failed ? -failure : (is_pending ? S(envelope_pending) : h[mode][c]);
-        h[state][c] = holds ? S(1) : (carries_debris ? S(2) : (stays_rough ? S(3) : S(0)));
+        h[mode][c] = failed ? failure : h[mode][c];
+        h[event][c] = failed ? code_value<S>(bond_step_event::failed)
+                             : (is_pending ? code_value<S>(bond_step_event::pending) : S(0));
+        h[state][c] = holds ? code_value<S>(bond_state::intact)
+                            : (carries_debris ? code_value<S>(bond_state::debris)
+                                              : (stays_rough ? code_value<S>(bond_state::roughened) : S(0)));
         const S f_fn = holds ? fn_trial : (carries_debris ? rest.fn : S(0));
         const S f_fs = holds ? fs_trial : (carries_debris ? rest.fs : S(0));
         const S f_m = holds ? m_trial : (carries_debris ? rest.m : S(0));
@@ -226,7 +233,7 @@ struct hydrate_bond {
 
     template <class S>
     [[nodiscard]] static bool pending(const S* const* h, std::size_t c) noexcept {
-        return h[mode][c] == S(envelope_pending);
+        return h[event][c] == code_value<S>(bond_step_event::pending);
     }
 
     /// Pass 2 for a pending row (after apply_deferred on the same step): Eq. 9 decides whether the
@@ -240,22 +247,23 @@ struct hydrate_bond {
         const S fs_trial = h[fs][c], m_trial = h[m][c];  // pass 1 stored the trial values
         const S r_tb = b * S(p.sigma_t), r_cb = b * S(p.sigma_c);
         const S fn_env = std::clamp(fn_trial, -r_tb, r_cb);
-        const S r_sb = ::mhbs::shear_resistance<S>(fn_env, r_tb, r_cb, S(p.mu_b), S(p.envelope.g_s), S(p.envelope.f_s));
-        const S r_rb = ::mhbs::rolling_resistance<S>(fn_env, r_tb, r_cb, b, S(p.envelope.g_r), S(p.envelope.f_r));
+        const S r_sb = ::mhbs::bond_shear_resistance<S>(fn_env, r_tb, r_cb, S(p.mu_b), S(p.envelope.g_s), S(p.envelope.f_s));
+        const S r_rb = ::mhbs::bond_rolling_resistance<S>(fn_env, r_tb, r_cb, b, S(p.envelope.g_r), S(p.envelope.f_r));
         const S rs2 = r_sb * r_sb, rr2 = r_rb * r_rb;
         if (!(fs_trial * fs_trial * rr2 + m_trial * m_trial * rs2 >= rs2 * rr2)) {
-            h[mode][c] = S(0);
+            h[event][c] = code_value<S>(bond_step_event::none);
             return {fn_trial, fs_trial, m_trial};
         }
         const bond_failure failure = fn_trial < S(0) ? bond_failure::shear_tension : bond_failure::shear_compression;
-        h[mode][c] = -S(double(failure));
+        h[mode][c] = code_value<S>(failure);
+        h[event][c] = code_value<S>(bond_step_event::failed);
         contact_force<S> f{S(0), S(0), S(0)};
         S next = S(0);  // eq5a: the bond part is gone
         if (p.after == post_failure::stiff_debris && un_b > S(0)) {
             f = debris_force(p, b, fn_trial, fs_trial, m_trial);
-            next = S(2);
+            next = code_value<S>(bond_state::debris);
         } else if (p.after == post_failure::residual_caps && k.un >= S(0)) {
-            next = S(3);
+            next = code_value<S>(bond_state::roughened);
         }
         h[state][c] = next;
         h[fs][c] = f.fs;
@@ -267,7 +275,8 @@ struct hydrate_bond {
     /// changes only the particle part's caps, not its stiffness.
     template <class S>
     static contact_stiffness stiffness(const parameters&, const S* const* h, std::size_t c) noexcept {
-        if (h[state][c] != S(1) && h[state][c] != S(2)) return {};
+        const auto st = code_of<bond_state>(h[state][c]);
+        if (st != bond_state::intact && st != bond_state::debris) return {};
         const double kn_b = h[kn][c], b = h[width][c];
         return {kn_b, kn_b / 1.5, kn_b * b * b / 12.0};
     }
@@ -276,7 +285,38 @@ struct hydrate_bond {
     static constexpr bool adjusts_particle_caps = true;
     template <class S>
     [[nodiscard]] static bool roughened(const S* const* h, std::size_t c) noexcept {
-        return h[state][c] == S(3);
+        return h[state][c] == code_value<S>(bond_state::roughened);
+    }
+
+    /// Moves this step's failures into the log, in row order (deterministic), and clears their mark.
+    template <class S>
+    static void log_failures(failure_log& log, S* const* h, const std::uint32_t* i, const std::uint32_t* j,
+                             std::size_t rows, std::int64_t step, double time) {
+        S* ev = h[event];
+        for (std::size_t k = 0; k < rows; ++k) {
+            if (!(ev[k] == code_value<S>(bond_step_event::failed))) continue;
+            ev[k] = code_value<S>(bond_step_event::none);
+            log.record(i[k], j[k], code_of<bond_failure>(h[mode][k]), step, time);
+        }
+    }
+
+    /// A bond row as typed values, for measurement and output.
+    struct view {
+        bond_state state = bond_state::none;
+        bond_failure mode = bond_failure::none;
+        double un0 = 0, kn = 0, width = 0;
+    };
+    template <class S>
+    [[nodiscard]] static view view_of(const S* const* h, std::size_t c) noexcept {
+        return {code_of<bond_state>(h[state][c]), code_of<bond_failure>(h[mode][c]), double(h[un0][c]),
+                double(h[kn][c]), double(h[width][c])};
+    }
+
+    template <class S>
+    [[nodiscard]] static std::size_t count_intact(const S* const* h, std::size_t rows) noexcept {
+        std::size_t n = 0;
+        for (std::size_t k = 0; k < rows; ++k) n += h[state][k] == code_value<S>(bond_state::intact);
+        return n;
     }
 
     /// A pair with an intact bond or debris keeps its row whatever the distance.

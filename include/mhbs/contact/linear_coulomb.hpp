@@ -2,8 +2,10 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 
+#include "mhbs/contact/history_column.hpp"
 #include "mhbs/contact/kinematics.hpp"
 #include "mhbs/core/error.hpp"
 
@@ -22,8 +24,8 @@ struct linear_coulomb {
         }
     };
 
-    static constexpr std::size_t history_size = 1;  // Fs_p
-    static constexpr double reach = 0.0;           // acts only while touching
+    static constexpr std::array<history_column, 1> columns{{{"fs_p", column_type::real}}};  // Eq. 4b
+    static constexpr std::size_t history_size = columns.size();
 
     template <class S>
     struct result {

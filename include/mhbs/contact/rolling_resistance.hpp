@@ -2,8 +2,10 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 
+#include "mhbs/contact/history_column.hpp"
 #include "mhbs/contact/kinematics.hpp"
 #include "mhbs/core/error.hpp"
 
@@ -11,7 +13,8 @@ namespace mhbs::contact {
 
 struct rolling_resistance {
     static constexpr bool enabled = true;
-    static constexpr std::size_t history_size = 1;  // M_p
+    static constexpr std::array<history_column, 1> columns{{{"m_p", column_type::real}}};  // Eq. 4c
+    static constexpr std::size_t history_size = columns.size();
 
     struct parameters {
         double beta = 0.5;  // rolling coefficient beta_p, Table 3 (contact width B_p = beta_p r)
@@ -45,6 +48,7 @@ struct rolling_resistance {
 /// A scene without rolling resistance: no column, no code.
 struct no_rolling {
     static constexpr bool enabled = false;
+    static constexpr std::array<history_column, 0> columns{};
     static constexpr std::size_t history_size = 0;
     struct parameters {
         void validate() const {}

@@ -27,4 +27,31 @@ inline int max_threads() noexcept {
 #endif
 }
 
+/// The OpenMP thread count of the calling thread for one scope, restored at its end: a
+/// simulation's `threads` setting applies to its own work and never leaks into the host
+/// program's other parallel regions. threads <= 0 leaves the runtime's setting alone.
+class thread_scope {
+public:
+    explicit thread_scope(int threads) noexcept {
+#ifdef _OPENMP
+        if (threads > 0 && threads != omp_get_max_threads()) {
+            saved_ = omp_get_max_threads();
+            omp_set_num_threads(threads);
+        }
+#else
+        (void)threads;
+#endif
+    }
+    ~thread_scope() {
+#ifdef _OPENMP
+        if (saved_ > 0) omp_set_num_threads(saved_);
+#endif
+    }
+    thread_scope(const thread_scope&) = delete;
+    thread_scope& operator=(const thread_scope&) = delete;
+
+private:
+    int saved_ = 0;
+};
+
 }  // namespace mhbs

@@ -47,7 +47,7 @@ struct particle_store {
     [[nodiscard]] double inertia(std::size_t k) const noexcept { return 1.0 / double(inv_inertia[k]); }
 
     /// Multiplies all masses and inertias by factor (density scaling).
-    void scale_inertia(double factor) {
+    void scale_mass_and_inertia(double factor) {
         for (std::size_t k = 0; k < count_; ++k) {
             inv_m[k] = S(double(inv_m[k]) / factor);
             inv_inertia[k] = S(double(inv_inertia[k]) / factor);

@@ -90,14 +90,14 @@ template <class S>
 /// Eq. 9c: shear resistance R_sb = mu_b R_cb x (1 + g_s (ln 1/x)^f_s). Finite for every Fn_b;
 /// R_sb -> 0 at Fn_b = -R_tb and R_sb = mu_b R_cb at Fn_b = R_cb.
 template <class S>
-[[nodiscard]] inline S shear_resistance(S Fn_b, S R_tb, S R_cb, S mu_b, S g_s, S f_s) noexcept {
+[[nodiscard]] inline S bond_shear_resistance(S Fn_b, S R_tb, S R_cb, S mu_b, S g_s, S f_s) noexcept {
     return mu_b * R_cb * detail::envelope_shape(Fn_b, R_tb, R_cb, g_s, f_s);
 }
 
 /// Eq. 9d: rotational resistance R_rb = (r beta_b R_cb / 6) x (1 + g_r (ln 1/x)^f_r), written
 /// with the bond width B = beta_b r (section 3). R_rb = B R_cb / 6 at Fn_b = R_cb.
 template <class S>
-[[nodiscard]] inline S rolling_resistance(S Fn_b, S R_tb, S R_cb, S B, S g_r, S f_r) noexcept {
+[[nodiscard]] inline S bond_rolling_resistance(S Fn_b, S R_tb, S R_cb, S B, S g_r, S f_r) noexcept {
     return B * R_cb / S(6) * detail::envelope_shape(Fn_b, R_tb, R_cb, g_r, f_r);
 }
 

@@ -321,17 +321,15 @@ private:
     }
 
     void bond_statistics(const biaxial_simulation& sim, biaxial_result& res, double void_area) const {
-        using bond = contact::hydrate_bond;
-        const auto& c = sim.contacts();
-        const std::size_t off = contact::mh_bonded_law::bond_offset;
         std::vector<double> radii;
         res.bond_stiffness_min = 1e300;
         res.bond_stiffness_max = 0;
-        for (std::size_t k = 0; k < c.size(); ++k) {
-            if (c.history[off + bond::state][k] != 1.0) continue;
-            radii.push_back(c.history[off + bond::width][k] / s_.beta_b);
-            res.bond_stiffness_min = std::min(res.bond_stiffness_min, double(c.history[off + bond::kn][k]));
-            res.bond_stiffness_max = std::max(res.bond_stiffness_max, double(c.history[off + bond::kn][k]));
+        for (std::size_t k = 0; k < sim.contacts().size(); ++k) {
+            const auto bond = sim.bond_at(k);
+            if (bond.state != contact::bond_state::intact) continue;
+            radii.push_back(bond.width / s_.beta_b);
+            res.bond_stiffness_min = std::min(res.bond_stiffness_min, bond.kn);
+            res.bond_stiffness_max = std::max(res.bond_stiffness_max, bond.kn);
         }
         if (radii.empty()) res.bond_stiffness_min = 0;
         res.saturation = radii.empty() ? 0.0 : hydrate_saturation(radii, s_.beta_b, void_area);

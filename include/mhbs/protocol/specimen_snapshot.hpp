@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "mhbs/contact/bond_state.hpp"
+
 namespace mhbs::protocol {
 
 /// Disc state at one named state, enough to draw it or to analyse it later.
@@ -67,10 +69,8 @@ specimen_snapshot take_snapshot(char state, const Simulation& sim, double eps_a)
             s.contact_pairs.push_back({c.i[k], c.j[k]});
             s.contact_forces.push_back({double(c.fn[k]), double(c.fs[k])});
         }
-    using law = typename Simulation::contact_law;
-    const auto* bond_state = c.history[law::bond_offset + law::bond_part::state].data();
     for (std::size_t k = 0; k < c.size(); ++k)
-        if (bond_state[k] == 1.0) {  // intact (debris and deleted bonds are in the failure log)
+        if (sim.bond_at(k).state == contact::bond_state::intact) {  // debris and deleted bonds are in the failure log
             s.bond_pairs.push_back({c.i[k], c.j[k]});
             s.bond_modes.push_back(0);
         }
