@@ -106,9 +106,9 @@ struct kernel_fixture {
             if (-un0 > bp.l_min) un0 = k.un[c] - fn_target * (-un0) / (B * bp.E);
             const contact_kinematics<double> at_formation{k.nx[c], k.ny[c], un0, k.r[c], 0, 0};
             hb::form(bp, at_formation, hb_cols, c);
-            const double R_sb = mhbs::shear_resistance<double>(0.0, R_tb, R_cb, bp.mu_b, bp.envelope.g_s,
+            const double R_sb = mhbs::bond_shear_resistance<double>(0.0, R_tb, R_cb, bp.mu_b, bp.envelope.g_s,
                                                                bp.envelope.f_s);
-            const double R_rb = mhbs::rolling_resistance<double>(0.0, R_tb, R_cb, B, bp.envelope.g_r,
+            const double R_rb = mhbs::bond_rolling_resistance<double>(0.0, R_tb, R_cb, B, bp.envelope.g_r,
                                                                  bp.envelope.f_r);
             const double fn_now = hb_cols[hb::kn][c] * (k.un[c] - un0);
             if (setup == bond_setup::debris) {

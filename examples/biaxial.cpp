@@ -3,6 +3,7 @@
 // (history.csv, summary.json, pictures) as it goes.
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 #include <filesystem>
 #include <string>
 #include <variant>
@@ -11,10 +12,11 @@
 
 #include "common/arguments.hpp"
 #include "common/biaxial_options.hpp"
+#include "common/run_main.hpp"
 #include "mhbs/protocol/biaxial_pictures.hpp"
 #include "mhbs/protocol/rate_check.hpp"
 #include "mhbs/protocol/biaxial_output.hpp"
-#include "mhbs/protocol/biaxial_test.hpp"
+#include "mhbs/protocol/biaxial_protocol.hpp"
 
 namespace {
 
@@ -157,50 +159,40 @@ mhbs::protocol::biaxial_result run_one(const mhbs::protocol::biaxial_settings& s
 }  // namespace
 
 int main(int argc, char** argv) {
-    arguments args = make_arguments();
-    mhbs::protocol::biaxial_settings settings;
-    std::string out;
-    double frame_strain = 0.005;
-    try {
+    return mhbs_examples::run_main("biaxial", [&] {
+        arguments args = make_arguments();
         args.parse(argc, argv);
         if (args.help()) {
             fmt::print("{}", args.usage());
             return 0;
         }
-        settings = settings_from(args);
-        out = args.text("out", "out/biaxial");
+        auto settings = settings_from(args);
+        const std::string out = args.text("out", "out/biaxial");
         settings.validate();
-        frame_strain = args.number("frame-strain", 0.005);
+        const double frame_strain = args.number("frame-strain", 0.005);
         mhbs::require_in_closed("--frame-strain", frame_strain, 0.0, settings.max_strain);
-    } catch (const usage_error& e) {
-        fmt::print(stderr, "biaxial: {}\n", e.what());
-        return 2;
-    } catch (const mhbs::invalid_parameter& e) {
-        fmt::print(stderr, "biaxial: {}\n", e.what());
-        return 2;
-    }
-    const bool quiet = args.has("quiet");
-    const bool check_rate = args.has("check-rate");
-    // The halving check shears the same specimen twice: fix the consolidation rate for both runs.
-    if (check_rate && settings.consolidation_rate == 0) settings.consolidation_rate = 2 * settings.strain_rate;
-    try {
-        const auto first = run_one(settings, out, frame_strain, quiet);
-        if (check_rate) {
-            auto half = settings;
-            half.strain_rate = 0.5 * settings.strain_rate;
-            const std::string half_out = out + "/half_rate";
-            if (!quiet) fmt::print(stderr, "[check-rate] the same specimen at {:.4g} 1/s into {}\n", half.strain_rate, half_out);
-            const auto second = run_one(half, half_out, frame_strain, quiet);
-            const auto check = mhbs::protocol::halving_check(first, second, settings.strain_rate);
-            check.to_json().save(out + "/rate_check.json");
-            fmt::print("{}\n", check.describe());
+        const bool quiet = args.has("quiet");
+        const bool check_rate = args.has("check-rate");
+        // The halving check shears the same specimen twice: fix the consolidation rate for both runs.
+        if (check_rate && settings.consolidation_rate == 0) settings.consolidation_rate = 2 * settings.strain_rate;
+        try {
+            const auto first = run_one(settings, out, frame_strain, quiet);
+            if (check_rate) {
+                auto half = settings;
+                half.strain_rate = 0.5 * settings.strain_rate;
+                const std::string half_out = out + "/half_rate";
+                if (!quiet)
+                    fmt::print(stderr, "[check-rate] the same specimen at {:.4g} 1/s into {}\n", half.strain_rate, half_out);
+                const auto second = run_one(half, half_out, frame_strain, quiet);
+                const auto check = mhbs::protocol::halving_check(first, second, settings.strain_rate);
+                check.to_json().save(out + "/rate_check.json");
+                fmt::print("{}\n", check.describe());
+            }
+        } catch (const mhbs::invalid_parameter&) {
+            throw;
+        } catch (const std::exception& e) {
+            throw std::runtime_error(fmt::format("run stopped: {}", e.what()));
         }
-    } catch (const mhbs::invalid_parameter& e) {
-        fmt::print(stderr, "biaxial: {}\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        fmt::print(stderr, "biaxial: run stopped: {}\n", e.what());
-        return 1;
-    }
-    return 0;
+        return 0;
+    });
 }

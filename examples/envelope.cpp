@@ -27,6 +27,7 @@
 #include <fmt/ranges.h>
 
 #include "common/arguments.hpp"
+#include "common/run_main.hpp"
 #include "mhbs/io/png.hpp"
 #include "mhbs/measure/result_folder.hpp"
 #include "mhbs/measure/strength_envelope.hpp"
@@ -137,13 +138,13 @@ std::string describe_exit(int status) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    arguments args = make_arguments();
-    std::vector<double> pressures;
-    std::string out;
-    int jobs = 1;
-    fs::path program;
-    std::vector<std::string> common;
-    try {
+    return mhbs_examples::run_main("envelope", [&] {
+        arguments args = make_arguments();
+        std::vector<double> pressures;
+        std::string out;
+        int jobs = 1;
+        fs::path program;
+        std::vector<std::string> common;
         args.parse(argc, argv);
         if (args.help()) {
             fmt::print("{}", args.usage());
@@ -164,12 +165,7 @@ int main(int argc, char** argv) {
                 common.push_back(args.text(name, ""));
             }
         common.push_back("--quiet");
-    } catch (const usage_error& e) {
-        fmt::print(stderr, "envelope: {}\n", e.what());
-        return 2;
-    }
 
-    try {
         fs::create_directories(out);
         std::vector<run> runs;
         for (double p : pressures) {
@@ -267,8 +263,5 @@ int main(int argc, char** argv) {
         line("residual", env.residual, env.residual_error);
         fmt::print("results in {}/ (envelope.json, envelope.svg{})\n", out, png ? ", envelope.png" : "");
         return failures ? 1 : 0;
-    } catch (const std::exception& e) {
-        fmt::print(stderr, "envelope: {}\n", e.what());
-        return 1;
-    }
+    });
 }

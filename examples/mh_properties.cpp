@@ -164,10 +164,10 @@ result compute(const options& o) {
 }
 
 double shear_at(const result& r, double Fn) {
-    return mhbs::shear_resistance(Fn, r.R_tb, r.R_cb, mu_b, r.shape.g_s, r.shape.f_s);
+    return mhbs::bond_shear_resistance(Fn, r.R_tb, r.R_cb, mu_b, r.shape.g_s, r.shape.f_s);
 }
 double rolling_at(const result& r, const options& o, double Fn) {
-    return mhbs::rolling_resistance(Fn, r.R_tb, r.R_cb, o.width, r.shape.g_r, r.shape.f_r);
+    return mhbs::bond_rolling_resistance(Fn, r.R_tb, r.R_cb, o.width, r.shape.g_r, r.shape.f_r);
 }
 
 bool has_bond(const result& r) { return r.R_tb + r.R_cb > 0.0; }

@@ -28,3 +28,12 @@ endif()
 
 add_subdirectory(compile_fail)
 add_subdirectory(consumer)
+
+# The include layering of include/mhbs/ (docs/architecture.md): the real tree holds it, and a
+# fixture with one upward include is refused with the include named.
+add_test(NAME architecture.layering
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+add_test(NAME architecture.layering_refuses_an_upward_include
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/scripts/layering_fixture -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(architecture.layering_refuses_an_upward_include PROPERTIES
+  PASS_REGULAR_EXPRESSION "core/upward.hpp includes mhbs/protocol/biaxial_protocol.hpp: core/ may use only")

@@ -21,7 +21,7 @@
 //   POLICY: brute | cells | verlet
 //       brute  = neighbour::brute_force (O(N^2), skin 0: every pair tested at every step)
 //       cells  = neighbour::linked_cells (skin 0: rebuilt at every step, rows = touching pairs)
-//       verlet = neighbour::verlet_list (skin 1 mm, rebuilt when 2 x travel reaches the skin)
+//       verlet = neighbour::linked_cells_with_skin (skin 1 mm, rebuilt when 2 x travel reaches the skin)
 //
 // Timing: one thread (settings.threads = 1; the script also sets OMP_NUM_THREADS=1). After the
 // warm-up, a calibration run sets the steps per repeat so one repeat takes about TARGET_S; then
@@ -121,7 +121,7 @@ int dispatch(const std::string& study, const std::string& policy, const mhbs::pa
     if (policy == "cells")
         return time_steps<mhbs::neighbour::linked_cells>(study, policy, discs, scale, touching_target, repeats, target_s, warmup);
     if (policy == "verlet")
-        return time_steps<mhbs::neighbour::verlet_list>(study, policy, discs, scale, touching_target, repeats, target_s, warmup);
+        return time_steps<mhbs::neighbour::linked_cells_with_skin>(study, policy, discs, scale, touching_target, repeats, target_s, warmup);
     fmt::print(stderr, "scaling: unknown policy '{}' (brute | cells | verlet)\n", policy);
     return 2;
 }

@@ -54,7 +54,7 @@ namespace {
 
 template <class Integrator>
 using walled_scene = mhbs::simulation<mhbs::scene_config<double, mhbs::contact::frictional_law, Integrator,
-                                                         mhbs::neighbour::verlet_list, mhbs::boundary::rigid_walls>>;
+                                                         mhbs::neighbour::linked_cells_with_skin, mhbs::boundary::rigid_walls>>;
 
 using mhbs_benchmarks::scale_for;
 using mhbs_benchmarks::scaled;
@@ -243,7 +243,7 @@ int dt_limit(std::size_t n, std::uint64_t seed, double alpha, double wall_kn, lo
 
 template <class S>
 using quiet_scene = mhbs::simulation<mhbs::scene_config<S, mhbs::contact::frictional_law, mhbs::integrate::undamped_leapfrog,
-                                                        mhbs::neighbour::verlet_list, mhbs::boundary::periodic_box>>;
+                                                        mhbs::neighbour::linked_cells_with_skin, mhbs::boundary::periodic_box>>;
 
 struct lattice {
     mhbs::packing discs;

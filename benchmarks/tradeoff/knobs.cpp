@@ -10,10 +10,10 @@
 // folder (biaxial_output: history.csv, timing.csv, summary.json, particle files) and the pictures are
 // the same as those of `biaxial`. summary.json gets four more top-level keys: scalar, neighbour,
 // skin and neighbour_rebuilds (the number of neighbour searches; -1 for the float scene, which uses
-// the library's verlet_list unchanged).
+// the library's linked_cells_with_skin unchanged).
 //
 // The protocol builds the simulation's settings itself and does not take a skin. The skin scene's
-// policy is therefore neighbour::verlet_list with a parameters struct whose default skin is read from
+// policy is therefore neighbour::linked_cells_with_skin with a parameters struct whose default skin is read from
 // `runtime_skin`, set from --skin before the test runs. At --skin 1e-3 it computes what
 // mh_biaxial<double> computes (the same search, the same trigger, the same skin); run_study.sh's
 // knob rows compare it with `biaxial` itself.
@@ -31,7 +31,7 @@
 #include "mhbs/neighbour/linked_cells.hpp"
 #include "mhbs/protocol/biaxial_output.hpp"
 #include "mhbs/protocol/biaxial_pictures.hpp"
-#include "mhbs/protocol/biaxial_test.hpp"
+#include "mhbs/protocol/biaxial_protocol.hpp"
 
 namespace {
 
@@ -43,7 +43,7 @@ std::atomic<long long> searches{0};
 
 double runtime_skin = 1.0e-3;
 
-/// neighbour::verlet_list with its skin taken from `runtime_skin` when the settings are made.
+/// neighbour::linked_cells_with_skin with its skin taken from `runtime_skin` when the settings are made.
 struct runtime_skin_verlet {
     struct parameters {
         double skin = runtime_skin;
@@ -53,7 +53,7 @@ struct runtime_skin_verlet {
     static void candidates(const mhbs::particle_store<S>& p, const Boundary& box, double margin,
                            std::vector<mhbs::particle_pair>& out) {
         ++searches;
-        mhbs::neighbour::verlet_list::candidates(p, box, margin, out);
+        mhbs::neighbour::linked_cells_with_skin::candidates(p, box, margin, out);
     }
 };
 

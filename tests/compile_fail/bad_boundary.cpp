@@ -5,6 +5,6 @@
 struct not_a_boundary {};
 
 using bad = mhbs::simulation<mhbs::scene_config<double, mhbs::contact::frictional_law, mhbs::integrate::damped_leapfrog,
-                                                mhbs::neighbour::verlet_list, not_a_boundary>>;
+                                                mhbs::neighbour::linked_cells_with_skin, not_a_boundary>>;
 
 int main() { return sizeof(bad) > 0 ? 0 : 1; }

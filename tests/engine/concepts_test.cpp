@@ -48,17 +48,17 @@ static_assert(ig::Integrator<ig::undamped_leapfrog>);
 static_assert(!ig::Integrator<c::frictional_law>);
 static_assert(nb::NeighbourSearch<nb::brute_force>);
 static_assert(nb::NeighbourSearch<nb::linked_cells>);
-static_assert(nb::NeighbourSearch<nb::verlet_list>);
+static_assert(nb::NeighbourSearch<nb::linked_cells_with_skin>);
 static_assert(!nb::NeighbourSearch<ig::damped_leapfrog>);
 static_assert(bd::Boundary<bd::rigid_walls>);
 static_assert(bd::Boundary<bd::periodic_box>);
-static_assert(!bd::Boundary<nb::verlet_list>);
+static_assert(!bd::Boundary<nb::linked_cells_with_skin>);
 static_assert(!bd::rigid_walls::periodic_x && bd::periodic_box::periodic_x && bd::periodic_box::periodic_y);
 
 // The named scenes are the composition they claim.
 static_assert(std::is_same_v<mhbs::rolling_scene<double>::contact_law, c::rolling_law>);
 static_assert(std::is_same_v<mhbs::periodic_frictional_scene<double>::boundary_type, bd::periodic_box>);
-static_assert(std::is_same_v<mhbs::scene_config<>::neighbour, nb::verlet_list>);
+static_assert(std::is_same_v<mhbs::scene_config<>::neighbour, nb::linked_cells_with_skin>);
 
 }  // namespace
 

@@ -19,7 +19,7 @@ namespace {
 
 using history_scene = mhbs::simulation<mhbs::scene_config<double, mhbs::contact::rolling_law,
                                                           mhbs::integrate::undamped_leapfrog,
-                                                          mhbs::neighbour::verlet_list, mhbs::boundary::rigid_walls>>;
+                                                          mhbs::neighbour::linked_cells_with_skin, mhbs::boundary::rigid_walls>>;
 
 constexpr double r = 3e-3, un = 1e-5;
 

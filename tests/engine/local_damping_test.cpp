@@ -67,3 +67,37 @@ TEST_CASE("local damping: amplitude ratio per half cycle is sqrt((1 - alpha) / (
     // Over 8 half cycles the energy at the turning points scales by ((1 - alpha) / (1 + alpha))^8.
     CHECK(a[8] * a[8] / (a[0] * a[0]) == Approx(std::pow((1 - alpha) / (1 + alpha), 8)).epsilon(1e-2));
 }
+
+TEST_CASE("the one local damping law and the damped servo give hand-computed values", "[engine][damping][servo]") {
+    // F - alpha |F| sign(v) with alpha = 0.7 and F = 10 N:
+    //   v > 0: 10 - 7 = 3;  v < 0: 10 + 7 = 17;  v = 0: 10 (no damping at rest).
+    CHECK(mhbs::local_damping_force(10.0, 1.0, 0.7) == Approx(3.0).epsilon(1e-15));
+    CHECK(mhbs::local_damping_force(10.0, -1.0, 0.7) == Approx(17.0).epsilon(1e-15));
+    CHECK(mhbs::local_damping_force(10.0, 0.0, 0.7) == 10.0);
+    CHECK(mhbs::local_damping_force(-10.0, 1.0, 0.7) == Approx(-17.0).epsilon(1e-15));
+    CHECK(mhbs::local_damping_force(2.0f, 1.0f, 0.5f) == 1.0f);  // float: 2 - 0.5 * 2 = 1 exactly
+    // The integrator's policy is the same law.
+    mhbs::integrate::local_damping::parameters p;
+    CHECK(mhbs::integrate::local_damping::apply(p, 10.0, -1.0) == mhbs::local_damping_force(10.0, -1.0, 0.7));
+
+    // Servo: mass 2 kg, dt 0.5 s, alpha 0.7, a body driven by an unbalanced load F(v) = 4 - 8 v (N);
+    // the step is far too long for this load, so the values swing, which makes each sign visible.
+    //   step 1: v = 0 (no damping at rest): v1 = 0 + 4 / 2 * 0.5 = 1.0
+    //   step 2: F = 4 - 8 = -4, v > 0: damped -4 - 0.7 * 4 = -6.8, v2 = 1 - 6.8 / 2 * 0.5 = -0.7
+    //   step 3: F = 4 + 5.6 = 9.6, v < 0: damped 9.6 + 6.72 = 16.32, v3 = -0.7 + 4.08 = 3.38
+    const mhbs::boundary::damped_servo servo{0.7};
+    double v = 0;
+    const double expected[] = {1.0, -0.7, 3.38};
+    for (double e : expected) {
+        v = servo.next_velocity(v, 4.0 - 8.0 * v, 2.0, 0.5);
+        CHECK(v == Approx(e).epsilon(1e-12));
+    }
+    // A servo under a constant load with alpha = 0 is a free body: v = F t / m after n steps.
+    const mhbs::boundary::damped_servo free_body{0.0};
+    double w = 0;
+    for (int k = 0; k < 10; ++k) w = free_body.next_velocity(w, 3.0, 1.5, 0.1);
+    CHECK(w == Approx(3.0 * 1.0 / 1.5).epsilon(1e-12));  // 10 steps of 0.1 s
+    // alpha outside [0, 1) is refused with the setting's name.
+    CHECK_THROWS_WITH(mhbs::boundary::damped_servo{1.0}.validate("walls.damping"),
+                      Catch::Contains("walls.damping"));
+}

@@ -24,7 +24,7 @@ using nb_scene = mhbs::simulation<mhbs::scene_config<double, mhbs::contact::fric
 
 using mhbs::neighbour::brute_force;
 using mhbs::neighbour::linked_cells;
-using mhbs::neighbour::verlet_list;
+using mhbs::neighbour::linked_cells_with_skin;
 
 struct initial_motion {
     std::vector<double> vx, vy, w;
@@ -111,7 +111,7 @@ TEST_CASE("neighbour policies find the reference contact set and give identical 
 
     const auto bf = run<brute_force>(discs, open, dt, -1, steps, motion, true);
     const auto lc = run<linked_cells>(discs, open, dt, -1, steps, motion, false);
-    const auto vl = run<verlet_list>(discs, open, dt, 2e-4, steps, motion, false);
+    const auto vl = run<linked_cells_with_skin>(discs, open, dt, 2e-4, steps, motion, false);
     {
         nb_scene<brute_force, mhbs::boundary::rigid_walls> probe({}, open, discs);
         const auto ref = engine_test::reference_touching(probe.particles(), open);
@@ -140,7 +140,7 @@ TEST_CASE("neighbour policies agree in a periodic box (1,000 discs)", "[engine][
     const int steps = 1000;
     const auto bf = run<brute_force>(discs, box, dt, -1, steps, motion, true);
     const auto lc = run<linked_cells>(discs, box, dt, -1, steps, motion, false);
-    const auto vl = run<verlet_list>(discs, box, dt, 2e-4, steps, motion, false);
+    const auto vl = run<linked_cells_with_skin>(discs, box, dt, 2e-4, steps, motion, false);
     nb_scene<brute_force, mhbs::boundary::periodic_box> probe({}, box, discs);
     const auto ref = engine_test::reference_touching(probe.particles(), box);
     // Some contacts really cross the boundary, so the minimum image is exercised.
@@ -173,7 +173,7 @@ TEST_CASE("neighbour policies on 10,000 discs: contact set (all) and trajectorie
     const auto motion = random_motion(n, 9);
     const int steps = 1000;
     const auto lc = run<linked_cells>(discs, open, dt, -1, steps, motion, true);
-    const auto vl = run<verlet_list>(discs, open, dt, 2e-4, steps, motion, false);
+    const auto vl = run<linked_cells_with_skin>(discs, open, dt, 2e-4, steps, motion, false);
     CHECK(lc.touching_start == ref);
     CHECK(vl.touching_start == ref);
     CHECK(lc.touching_end == lc.reference_end);

@@ -12,7 +12,7 @@ namespace {
 
 using periodic_scene = mhbs::simulation<mhbs::scene_config<double, mhbs::contact::rolling_law,
                                                            mhbs::integrate::undamped_leapfrog,
-                                                           mhbs::neighbour::verlet_list, mhbs::boundary::periodic_box>>;
+                                                           mhbs::neighbour::linked_cells_with_skin, mhbs::boundary::periodic_box>>;
 
 constexpr double L = 0.1, r = 3e-3;
 

@@ -26,7 +26,7 @@ namespace {
 
 using quiet_scene = mhbs::simulation<mhbs::scene_config<double, mhbs::contact::frictional_law,
                                                         mhbs::integrate::undamped_leapfrog,
-                                                        mhbs::neighbour::verlet_list, mhbs::boundary::periodic_box>>;
+                                                        mhbs::neighbour::linked_cells_with_skin, mhbs::boundary::periodic_box>>;
 
 struct lattice {
     mhbs::packing discs;

@@ -14,7 +14,7 @@ namespace {
 
 template <class Law>
 using guard_scene = mhbs::simulation<mhbs::scene_config<double, Law, mhbs::integrate::damped_leapfrog,
-                                                        mhbs::neighbour::verlet_list, mhbs::boundary::rigid_walls>>;
+                                                        mhbs::neighbour::linked_cells_with_skin, mhbs::boundary::rigid_walls>>;
 
 /// A 6 mm disc (index 0) held by four equal discs at 0, 90, 180, 270 degrees, overlap 1e-5 m.
 mhbs::packing cross_of_five(double r) {

@@ -15,7 +15,7 @@
 
 #include "mhbs/io/packing_file.hpp"
 #include "mhbs/protocol/biaxial_output.hpp"
-#include "mhbs/protocol/biaxial_test.hpp"
+#include "mhbs/protocol/biaxial_protocol.hpp"
 #include "mhbs/protocol/rate_check.hpp"
 #include "mhbs/specimen/layered_compaction.hpp"
 

@@ -30,6 +30,7 @@
 #include "mhbs/boundary/non_periodic.hpp"
 #include "mhbs/boundary/rigid_walls.hpp"
 #include "mhbs/core/error.hpp"
+#include "mhbs/core/local_damping.hpp"
 #include "mhbs/core/particle_store.hpp"
 #include "mhbs/core/time_step.hpp"
 
@@ -326,15 +327,14 @@ public:
         const double before_top = top(), before_bottom = bottom();
         platens_.advance(p, dt);
         const double a = s_.damping;
-        auto damp = [a](double f, double v) { return f - a * std::abs(f) * (v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0)); };
         double moved = 0;
         for (auto& c : chains_) {
             const std::size_t n = c.x.size();
             for (std::size_t k = 0; k < n; ++k) {
-                c.vx[k] += damp(c.fx[k], c.vx[k]) / mass_ * dt;
+                c.vx[k] += local_damping_force(c.fx[k], c.vx[k], a) / mass_ * dt;
                 c.x[k] += c.vx[k] * dt;
                 if (k == 0 || k + 1 == n) continue;
-                c.vy[k] += damp(c.fy[k], c.vy[k]) / mass_ * dt;
+                c.vy[k] += local_damping_force(c.fy[k], c.vy[k], a) / mass_ * dt;
                 c.y[k] += c.vy[k] * dt;
                 moved = std::max(moved, std::hypot(c.vx[k], c.vy[k]) * dt);
             }

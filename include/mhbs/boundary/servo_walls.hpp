@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "mhbs/boundary/damped_servo.hpp"
 #include "mhbs/boundary/domain.hpp"
 #include "mhbs/boundary/non_periodic.hpp"
 #include "mhbs/boundary/rigid_walls.hpp"
@@ -115,8 +116,7 @@ public:
             wall& w = walls_.walls[side == 0 ? left_wall : right_wall];
             const double outward = lateral_load(side) - s_.confining * height();
             double v = side == 0 ? -w.vx : w.vx;  // outward speed
-            const double sign = v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0);
-            v += (outward - s_.damping * std::abs(outward) * sign) / mass * dt;
+            v = damped_servo{s_.damping}.next_velocity(v, outward, mass, dt);
             w.vx = side == 0 ? -v : v;
         }
         walls_.advance(p, dt);

@@ -4,10 +4,11 @@
 #include <cmath>
 
 #include "mhbs/core/error.hpp"
+#include "mhbs/core/local_damping.hpp"
 
 namespace mhbs::integrate {
 
-/// PFC local (non-viscous) damping, per degree of freedom: F <- F - alpha |F| sign(v).
+/// PFC local (non-viscous) damping, per degree of freedom (core/local_damping.hpp).
 struct local_damping {
     static constexpr bool enabled = true;
     struct parameters {
@@ -16,8 +17,7 @@ struct local_damping {
     };
     template <class S>
     static S apply(const parameters& p, S force, S velocity) noexcept {
-        const S sign = velocity > S(0) ? S(1) : (velocity < S(0) ? S(-1) : S(0));
-        return force - S(p.alpha) * std::abs(force) * sign;
+        return local_damping_force(force, velocity, S(p.alpha));
     }
 };
 

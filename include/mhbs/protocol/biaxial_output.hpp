@@ -33,7 +33,7 @@
 #include "mhbs/io/json_object.hpp"
 #include "mhbs/io/specimen_picture.hpp"  // mosaic_colours
 #include "mhbs/io/vtk.hpp"
-#include "mhbs/protocol/biaxial_test.hpp"
+#include "mhbs/protocol/biaxial_protocol.hpp"
 
 namespace mhbs::protocol {
 

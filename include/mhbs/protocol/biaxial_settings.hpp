@@ -63,6 +63,7 @@ struct biaxial_settings {
     double unbalanced_tolerance = 1.0e-4;     // unbalanced force ratio at the end of consolidation
     double consolidation_rate = 0.0;          // largest platen strain rate while consolidating; 0: 2 x strain_rate
     std::int64_t consolidation_max_steps = 500000;
+    double platen_damping = 0.7;              // local damping of the consolidating platen's servo
 
     int threads = 0;
 
@@ -84,6 +85,7 @@ struct biaxial_settings {
         require_non_negative("mu_b", mu_b);
         require_non_negative("membrane_spring", membrane_spring);
         require_in_open("consolidation_tolerance", consolidation_tolerance, 0.0, 1.0);
+        require_in_half_open("platen_damping", platen_damping, 0.0, 1.0);
         require_in_open("unbalanced_tolerance", unbalanced_tolerance, 0.0, 1.0);
         require_in_closed("consolidation_rate", consolidation_rate, 0.0, 100.0, " 1/s");
         require_positive("consolidation_max_steps", double(consolidation_max_steps));

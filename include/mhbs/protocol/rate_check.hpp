@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "mhbs/io/json_object.hpp"
-#include "mhbs/protocol/biaxial_test.hpp"
+#include "mhbs/protocol/biaxial_protocol.hpp"
 
 namespace mhbs::protocol {
 

@@ -4,12 +4,12 @@
 #include "mhbs/boundary/rigid_walls.hpp"
 #include "mhbs/contact/contact_law.hpp"
 #include "mhbs/integrate/leapfrog.hpp"
-#include "mhbs/neighbour/verlet_list.hpp"
+#include "mhbs/neighbour/linked_cells.hpp"
 
 namespace mhbs {
 
 template <class Scalar = double, class ContactLaw = contact::frictional_law,
-          class Integrator = integrate::damped_leapfrog, class Neighbour = neighbour::verlet_list,
+          class Integrator = integrate::damped_leapfrog, class Neighbour = neighbour::linked_cells_with_skin,
           class Boundary = boundary::rigid_walls>
 struct scene_config {
     using scalar = Scalar;

@@ -7,12 +7,12 @@
 #include "mhbs/boundary/servo_walls.hpp"
 #include "mhbs/contact/hydrate_bond.hpp"
 #include "mhbs/scene/config.hpp"
-#include "mhbs/simulation.hpp"
+#include "mhbs/engine/simulation.hpp"
 
 namespace mhbs {
 
 template <class S = double>
-using mh_biaxial_config = scene_config<S, contact::mh_bonded_law, integrate::damped_leapfrog, neighbour::verlet_list,
+using mh_biaxial_config = scene_config<S, contact::mh_bonded_law, integrate::damped_leapfrog, neighbour::linked_cells_with_skin,
                                        boundary::flexible_membrane>;
 
 template <class S = double>
@@ -21,6 +21,6 @@ using mh_biaxial = simulation<mh_biaxial_config<S>>;
 /// The same test between rigid side walls held at sigma_3 (the spec's comparison policy).
 template <class S = double>
 using mh_biaxial_rigid = simulation<scene_config<S, contact::mh_bonded_law, integrate::damped_leapfrog,
-                                                 neighbour::verlet_list, boundary::servo_walls>>;
+                                                 neighbour::linked_cells_with_skin, boundary::servo_walls>>;
 
 }  // namespace mhbs

@@ -5,7 +5,7 @@
 #include "mhbs/boundary/periodic_box.hpp"
 #include "mhbs/contact/hydrate_bond.hpp"
 #include "mhbs/scene/config.hpp"
-#include "mhbs/simulation.hpp"
+#include "mhbs/engine/simulation.hpp"
 
 namespace mhbs {
 
@@ -20,7 +20,7 @@ using rolling_scene = simulation<scene_config<S, contact::rolling_law>>;
 /// Frictional discs in a doubly periodic box.
 template <class S = double>
 using periodic_frictional_scene =
-    simulation<scene_config<S, contact::frictional_law, integrate::damped_leapfrog, neighbour::verlet_list,
+    simulation<scene_config<S, contact::frictional_law, integrate::damped_leapfrog, neighbour::linked_cells_with_skin,
                             boundary::periodic_box>>;
 
 /// Every touching pair and every pair across a gap below l_cr bonded by hydrate, between walls.

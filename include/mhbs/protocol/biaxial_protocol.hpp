@@ -23,79 +23,24 @@
 
 #include <fmt/format.h>
 
+#include "mhbs/boundary/concepts.hpp"
+#include "mhbs/boundary/damped_servo.hpp"
 #include "mhbs/core/packing.hpp"
 #include "mhbs/core/warning.hpp"
 #include "mhbs/hydrate/properties.hpp"
 #include "mhbs/hydrate/saturation.hpp"
 #include "mhbs/io/packing_file.hpp"
+#include "mhbs/protocol/biaxial_result.hpp"
 #include "mhbs/protocol/biaxial_settings.hpp"
+#include "mhbs/protocol/consolidation.hpp"
+#include "mhbs/protocol/initial_yield.hpp"
 #include "mhbs/protocol/specimen_snapshot.hpp"
 #include "mhbs/scene/mh_biaxial.hpp"
 #include "mhbs/specimen/layered_compaction.hpp"
 
 namespace mhbs::protocol {
 
-/// One history row (spec section 8 outputs). Stresses in Pa, compression positive.
-struct biaxial_sample {
-    std::int64_t step = 0;
-    double time = 0, eps_a = 0, sigma_1 = 0, sigma_3 = 0, q = 0, eps_v = 0;
-    std::int64_t bonds_intact = 0;
-    std::array<std::int64_t, 4> broken{};  // tension, compression, shear-tension, shear-compression
-    double breakage_rate = 0;              // dN_broken / d eps_a over the last interval
-    double unbalanced_ratio = 0, kinetic_energy = 0, dt = 0, wall_seconds = 0;
-};
-
-/// Named states of the shear stage: O start, A initial yield (secant modulus below 70 % of the
-/// initial one), B peak, C/D/E at 2/6/10 % strain.
-struct state_marker {
-    char name;
-    double eps_a;
-    double q;
-};
-
-struct biaxial_result {
-    std::vector<biaxial_sample> history;
-    std::vector<state_marker> states;
-    double peak_q = 0, eps_a_at_peak = 0, residual_q = 0;
-    std::int64_t bonds_initial = 0;
-    double saturation = 0;  // S_MH, Eq. 7 (0 when unbonded)
-    double void_ratio = 0;  // of the consolidated specimen, from the membrane polygon
-    std::vector<double> layer_void_ratios;
-    double generation_void_ratio = 0;
-    std::size_t particles = 0;
-    double dt = 0, dt_crit = 0;
-    std::int64_t steps = 0, consolidation_steps = 0, generation_steps = 0;
-    double wall_seconds = 0;
-    double inertial_number = 0;         // eps_dot d50 sqrt(rho_s / p)
-    double inertial_number_source = 0;  // eps_dot sqrt(m / p), the source's Eq. 13
-    double consolidation_error = 0;     // |mean platen stress - sigma_3| / sigma_3 at the end
-    double consolidation_error_top = 0, consolidation_error_bottom = 0;
-    double consolidation_unbalanced = 0;
-    mh_properties hydrate{};
-    double bond_stiffness_min = 0, bond_stiffness_max = 0;
-    bool peak_in_ramp = false;  // the peak came while the platen was still speeding up
-};
-
-
-/// What the runner tells an observer. Every member is optional.
-struct biaxial_observer {
-    std::function<void(const std::string& stage, const std::string& message)> log;
-    std::function<void(const biaxial_sample&, const biaxial_result&)> sample;
-    std::function<void(const specimen_snapshot&, const biaxial_result&)> snapshot;
-    std::function<void(const std::string& stage, double fraction, const biaxial_sample&, double steps_per_second,
-                       double seconds_left)>
-        progress;
-    /// Frames: every `frame_strain` of axial strain (0: none) the shear stage hands `frame` a
-    /// snapshot (state 'F'). Checked once per history row, so frames off cost nothing per step.
-    double frame_strain = 0;
-    std::function<void(const specimen_snapshot&, const biaxial_result&)> frame;
-};
-
 namespace detail {
-
-inline double clock_seconds() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 inline mh_properties hydrate_for(const biaxial_settings& s) {
     return s.phase == phase_choice::paper ? hydrate_properties<paper_phase>(s.temperature, s.water_pressure, s.rho_star)
@@ -111,6 +56,9 @@ public:
     using biaxial_simulation = Simulation;
     using boundary_type = typename Simulation::boundary_type;
     static constexpr bool membranes = std::is_same_v<boundary_type, boundary::flexible_membrane>;
+    static_assert(boundary::BiaxialBoundary<boundary_type>,
+                  "mhbs: the biaxial protocol needs a boundary that satisfies mhbs::boundary::BiaxialBoundary "
+                  "(platens plus side boundaries held at sigma_3: flexible_membrane or servo_walls)");
 
     explicit basic_biaxial_test(biaxial_settings s) : s_(std::move(s)) {
         s_.validate();
@@ -176,7 +124,7 @@ public:
         // (3) consolidation and (4) bonds, in the order the settings name
         const bool bond_first = s_.bonds && s_.order == bond_order::bond_then_consolidate;
         if (bond_first) form_bonds(sim, res, solid, log);
-        consolidate(sim, res, obs, log);
+        consolidate(sim, s_, d50_, res, obs, log);
         const double h0 = sim.boundary().height();
         const double a0 = sim.boundary().specimen_area();
         res.void_ratio = a0 / solid - 1.0;
@@ -255,70 +203,7 @@ private:
     contact::hydrate_bond::parameters bond_{};
     double d50_ = 7.5e-3;
 
-    static double platen_stress(const biaxial_simulation& sim, bool top) {
-        const auto& b = sim.boundary();
-        return (top ? b.top_load() : b.bottom_load()) / b.platen_width(top);
-    }
-
-    template <class Log>
-    void consolidate(biaxial_simulation& sim, biaxial_result& res, const biaxial_observer& obs, Log& log) {
-        const double target = s_.confining;
-        const double rate = s_.consolidation_rate > 0 ? s_.consolidation_rate : 2.0 * s_.strain_rate;
-        const double t0 = detail::clock_seconds();
-        double err_top = 1, err_bottom = 1, err_mean = 1, unbalanced = 1;
-        std::int64_t k = 0;
-        for (; k < s_.consolidation_max_steps; ++k) {
-            // The top platen is a damped body driven by the load it carries against the target force
-            // (a stress-controlled platen). Its mass is four times the smallest that keeps its own
-            // contacts (about one per d50 of width, 3e10 N/m each) stable at this dt. A proportional
-            // servo with PFC's gain crept (the specimen is far softer than the platen contacts); a
-            // stiffer gain chattered between 0 and 2 MPa.
-            const auto& b = sim.boundary();
-            const double width = b.mean_width();
-            const double platen_mass = 4.0 * (width / d50_) * b.settings().platen_stiffness * sim.dt() * sim.dt();
-            const double unbalanced_force = (0.5 * (platen_stress(sim, true) + platen_stress(sim, false)) - target) * width;
-            double v = sim.boundary().top_velocity();
-            const double sign = v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0);
-            v += (unbalanced_force - 0.7 * std::abs(unbalanced_force) * sign) / platen_mass * sim.dt();
-            const double v_max = rate * b.height();
-            sim.boundary().set_top_velocity(std::clamp(v, -v_max, v_max));
-            sim.step();
-            if (k % 100 == 99) {
-                err_top = std::abs(platen_stress(sim, true) - target) / target;
-                err_bottom = std::abs(platen_stress(sim, false) - target) / target;
-                unbalanced = sim.unbalanced_force_ratio();
-                if (obs.progress && k % 2000 == 1999) {
-                    biaxial_sample now;
-                    now.step = sim.step_count();
-                    now.sigma_1 = platen_stress(sim, true);
-                    now.sigma_3 = target;
-                    now.unbalanced_ratio = unbalanced;
-                    const double elapsed = detail::clock_seconds() - t0;
-                    obs.progress("consolidation", std::min(1.0, s_.consolidation_tolerance / std::max(err_mean, 1e-12)), now,
-                                 double(k + 1) / std::max(elapsed, 1e-9), -1.0);
-                }
-                err_mean = std::abs(0.5 * (platen_stress(sim, true) + platen_stress(sim, false)) - target) / target;
-                // Each platen, not only their mean: the servo drives the mean, and a 6,000-disc
-                // specimen stopped on the mean alone had its bottom platen 0.54 % off.
-                if (std::max({err_mean, err_top, err_bottom}) < s_.consolidation_tolerance &&
-                    unbalanced < s_.unbalanced_tolerance)
-                    break;
-            }
-        }
-        sim.boundary().set_top_velocity(0.0);
-        res.consolidation_steps = k;
-        res.consolidation_error = err_mean;
-        res.consolidation_error_top = err_top;
-        res.consolidation_error_bottom = err_bottom;
-        res.consolidation_unbalanced = unbalanced;
-        log("consolidation",
-            fmt::format("{} after {} steps: top platen {:.4g} kPa, bottom {:.4g} kPa (target {:.4g} kPa), membranes "
-                        "{:.4g} / {:.4g} kPa, unbalanced force ratio {:.2g}",
-                        k < s_.consolidation_max_steps ? "converged" : "NOT converged (step limit)", k,
-                        platen_stress(sim, true) / 1e3, platen_stress(sim, false) / 1e3, target / 1e3,
-                        sim.boundary().lateral_load(0) / sim.boundary().height() / 1e3,
-                        sim.boundary().lateral_load(1) / sim.boundary().height() / 1e3, unbalanced));
-    }
+    static double platen_stress(const biaxial_simulation& sim, bool top) { return protocol::platen_stress(sim, top); }
 
     void bond_statistics(const biaxial_simulation& sim, biaxial_result& res, double void_area) const {
         std::vector<double> radii;
@@ -373,8 +258,7 @@ private:
         std::size_t next_fixed = 0;
         double next_sample = s_.sample_strain;
         double next_frame = obs.frame_strain;
-        double initial_modulus = 0;
-        bool yielded = false;
+        initial_yield yield(std::max(5 * s_.sample_strain, s_.ramp_strain));
         double last_report = t0;
         while (true) {
             const double eps = (h0 - sim.boundary().height()) / h0;
@@ -407,15 +291,7 @@ private:
                 while (next_frame <= m.eps_a + 1e-12) next_frame += obs.frame_strain;
                 obs.frame(take_snapshot('F', sim, m.eps_a), res);
             }
-            // A, initial yield: where the secant modulus falls below 70 % of its early value (the curve
-            // leaves the line), bonded or not. (A count of broken bonds, the first rule, made the
-            // breakage at A a definition instead of a result.)
-            const double secant = m.eps_a > 0 ? m.q / m.eps_a : 0.0;
-            const double early = std::max(5 * s_.sample_strain, s_.ramp_strain);
-            if (m.eps_a <= early) initial_modulus = std::max(initial_modulus, secant);
-            const bool yield_now = m.eps_a > early && initial_modulus > 0 && secant < 0.7 * initial_modulus;
-            if (!yielded && yield_now) {
-                yielded = true;
+            if (yield.add(m.eps_a, m.q)) {
                 res.states.push_back({'A', m.eps_a, m.q});
                 snapshot('A', sim, res, obs);
             }

@@ -1,0 +1,4 @@
+// Fixture umbrella.
+#pragma once
+
+#include "mhbs/core/upward.hpp"
