@@ -47,3 +47,24 @@ TEST_CASE("breakage inside bands counts only the bonds broken after a state", "[
     CHECK(m::breakage_inside_bands(broken, 2, {horizontal, horizontal}).inside == 2);
     CHECK(m::breakage_inside_bands(broken, 5, {horizontal}).fraction() == 0.0);
 }
+
+TEST_CASE("one band geometry: a strip with round ends, and the outline drawn from it", "[measure][band]") {
+    // Horizontal band from (0, 0.5) to (1, 0.5), 0.2 m thick (h = 0.1).
+    const m::band b = band_from(0, 0.5, 1, 0.5, 0.2);
+    CHECK(m::distance_to_band(b, 0.3, 0.58) == Approx(0.08).epsilon(1e-12));   // beside the segment
+    CHECK(m::distance_to_band(b, 1.06, 0.58) == Approx(0.1).epsilon(1e-12));   // from the end: hypot(0.06, 0.08)
+    // Past the end, a corner of the square strip is outside the round end: (1.09, 0.59) is
+    // hypot(0.09, 0.09) = 0.127 > 0.1 from the end point.
+    CHECK(m::inside_band(b, 1.05, 0.58));  // hypot(0.05, 0.08) = 0.094
+    CHECK_FALSE(m::inside_band(b, 1.09, 0.59));
+    CHECK(m::inside_bands({band_from(0, 0, 1, 0, 0.2), b}, 0.5, 0.45));
+    CHECK_FALSE(m::inside_bands({band_from(0, 0, 1, 0, 0.2), b}, 0.5, 0.25));
+    // Outline: edges 0.1 either side of the centre line (the normal of a left-to-right band is +y).
+    const auto o = m::band_edges(b);
+    REQUIRE(o);
+    CHECK(o->lower.y0 == Approx(0.4).epsilon(1e-12));
+    CHECK(o->upper.y1 == Approx(0.6).epsilon(1e-12));
+    CHECK(o->centre.x1 == 1.0);
+    CHECK(o->centre.y0 == 0.5);
+    CHECK_FALSE(m::band_edges(band_from(0.5, 0.5, 0.5, 0.5, 0.2)));  // no extent, nothing to draw
+}

@@ -202,3 +202,18 @@ TEST_CASE("Omega integrates APR over time", "[measure][rotation]") {
     for (int k = 0; k < 100; ++k) steps.add(0.5, 0.01);
     CHECK(steps.value() == Approx(0.5));
 }
+
+TEST_CASE("one void-ratio convention: over the area that holds the discs, none without solid", "[measure][porosity]") {
+    // Solid 0.25 m^2 over 1 m^2: n = 0.75, e = 0.75 / 0.25 = 3.
+    const auto full = m::porosity_from_solid(0.25, 1.0);
+    CHECK(full.porosity == 0.75);
+    CHECK(full.void_ratio == 3.0);
+    // The same solid in a circle half outside the specimen, over its 0.5 m^2 inside: n = 0.5, e = 1.
+    const auto clipped = m::porosity_from_solid(0.25, 0.5);
+    CHECK(clipped.porosity == 0.5);
+    CHECK(clipped.void_ratio == 1.0);
+    // No solid: n = 1 and no void ratio (NaN: "no data" in fields and pictures), not infinity.
+    const auto empty = m::porosity_from_solid(0.0, 1.0);
+    CHECK(empty.porosity == 1.0);
+    CHECK(std::isnan(empty.void_ratio));
+}

@@ -81,6 +81,10 @@ TEST_CASE("state files round-trip; a malformed file is an error naming it", "[me
         c << "x_i,y_i,x_j,y_j,fn\n0.5,0.25,1,2,-7.5\n";
         std::ofstream cs(dir + "/contacts_B.csv");
         cs << "x_i,y_i,x_j,y_j,fn,fs\n0.5,0.25,1,2,-7.5,2.25\n";
+        std::ofstream ci(dir + "/contacts_C.csv");  // as biaxial writes it now: disc indices last
+        ci << "x_i,y_i,x_j,y_j,fn,fs,i,j\n0.5,0.25,1,2,-7.5,2.25,0,1\n";
+        std::ofstream cbad(dir + "/contacts_D.csv");
+        cbad << "x_i,y_i,x_j,y_j,fn,fs,i,j\n0.5,0.25,1,2,-7.5,2.25,0,-1\n";
         std::ofstream bad(dir + "/particles_A.csv");
         bad << "x,y,r,rotation\n1,2,3\n";
     }
@@ -113,6 +117,14 @@ TEST_CASE("state files round-trip; a malformed file is an error naming it", "[me
     CHECK_FALSE(m::contact_forces_have_shear(dir, 'O'));
     CHECK_FALSE(m::contact_forces_have_shear(dir, 'E'));  // no file
     CHECK_THROWS_AS(m::read_disc_state(dir, 'A'), mhbs::invalid_parameter);
+    CHECK_FALSE(cs[0].has_index);  // older folders: the discs are matched by their centres
+    const auto ci = m::read_contact_forces(dir, 'C', &ok, &shear);
+    REQUIRE(ci.size() == 1);
+    CHECK(ci[0].has_index);
+    CHECK(ci[0].i == 0);
+    CHECK(ci[0].j == 1);
+    CHECK(ci[0].fs == 2.25);
+    CHECK_THROWS_WITH(m::read_contact_forces(dir, 'D'), Catch::Contains("disc index") && Catch::Contains("-1"));
 }
 
 TEST_CASE("geometric contacts agree with the all-pairs search", "[measure][localization]") {
@@ -218,7 +230,7 @@ TEST_CASE("the stress field takes the shear contact forces into account", "[meas
     const auto o = m::outline_of(s, 2 * r);
     const auto g = m::localization_grid(o, 10, 20, 0, 0.04);
     const auto pairs = m::geometric_contacts(s);
-    std::vector<m::contact_force> forces;
+    std::vector<m::saved_contact_force> forces;
     for (const auto& p : pairs) {
         const bool horizontal = s.y[p[0]] == s.y[p[1]];
         forces.push_back({s.x[p[0]], s.y[p[0]], s.x[p[1]], s.y[p[1]], F, horizontal ? T : 0.0});
@@ -231,6 +243,25 @@ TEST_CASE("the stress field takes the shear contact forces into account", "[meas
     CHECK(f.sigma_yy[k] == Approx(f.sigma_xx[k]).epsilon(1e-12));
     CHECK(f.sigma_xy[k] == Approx(-T / (2 * F) * f.sigma_xx[k]).epsilon(1e-12));
     CHECK(f.angle_deg[k] == Approx(-45.0).margin(1e-9));
+    // Contacts that name their discs by index are used as named, whatever their saved centres
+    // (no matching by coordinates): the same field from shifted centres.
+    auto indexed = forces;
+    for (std::size_t c = 0; c < indexed.size(); ++c) {
+        indexed[c].i = std::uint32_t(pairs[c][0]);
+        indexed[c].j = std::uint32_t(pairs[c][1]);
+        indexed[c].has_index = true;
+        indexed[c].xi += 1e-3;  // would match no disc by coordinates
+    }
+    m::localization_sources by_index;
+    const auto fi = m::localization_fields(g, s, s, o, pairs, nullptr, nullptr, &indexed, by_index);
+    CHECK(by_index.contacts_matched == pairs.size());
+    CHECK(by_index.contacts_unmatched == 0);
+    CHECK(fi.sigma_xy[k] == f.sigma_xy[k]);
+    CHECK(fi.sigma_xx[k] == f.sigma_xx[k]);
+    // An index past the state's discs is refused with the count.
+    indexed[0].j = std::uint32_t(s.size());
+    CHECK_THROWS_WITH(m::localization_fields(g, s, s, o, pairs, nullptr, nullptr, &indexed, by_index),
+                      Catch::Contains("disc index"));
     // Without the shear forces the same contacts give an isotropic tensor.
     for (auto& c : forces) c.fs = 0;
     const auto fn_only = m::localization_fields(g, s, s, o, pairs, nullptr, nullptr, &forces, src);

@@ -34,6 +34,7 @@
 
 #include "mhbs/core/error.hpp"
 #include "mhbs/io/svg_canvas.hpp"  // write_file_atomically
+#include "mhbs/measure/band_membership.hpp"
 #include "mhbs/measure/circle_porosity.hpp"
 #include "mhbs/measure/localization.hpp"
 #include "mhbs/measure/measurement_circle.hpp"
@@ -76,20 +77,6 @@ struct evolution_circle {
     measurement_circle circle{};
     bool inside = false;  // inside the band
 };
-
-/// Distance from (x, y) to the centre line of `b` (the segment of its extent).
-[[nodiscard]] inline double distance_to_band(const band& b, double x, double y) noexcept {
-    const double dx = b.end_x - b.start_x, dy = b.end_y - b.start_y, L2 = dx * dx + dy * dy;
-    const double t = L2 > 0 ? std::clamp(((x - b.start_x) * dx + (y - b.start_y) * dy) / L2, 0.0, 1.0) : 0.0;
-    return std::hypot(x - (b.start_x + t * dx), y - (b.start_y + t * dy));
-}
-
-/// True when (x, y) lies within half the thickness of any band's centre line.
-[[nodiscard]] inline bool inside_bands(const std::vector<band>& bands, double x, double y) noexcept {
-    for (const auto& b : bands)
-        if (distance_to_band(b, x, y) <= 0.5 * b.thickness) return true;
-    return false;
-}
 
 struct circle_placement {
     int per_band = 3;   // inside circles along each band (and as many outside, where they fit)
@@ -248,8 +235,7 @@ struct band_evolution_options {
             const double area = outline.inside_area(mc);
             if (area >= 0.5 * mc.area()) {
                 const auto por = circle_porosity(mc, now.x.data(), now.y.data(), now.r.data(), now.size());
-                const double n = 1.0 - por.solid_area / area;
-                p.void_ratio = n < 1 ? n / (1 - n) : no_data;
+                p.void_ratio = porosity_from_solid(por.solid_area, area).void_ratio;
             }
             double sum = 0;
             for (std::size_t k = 0; k < pairs.size(); ++k)

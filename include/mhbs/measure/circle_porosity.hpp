@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numbers>
 
 #include "mhbs/core/particle_store.hpp"
@@ -39,13 +40,16 @@ struct porosity_result {
     double circle_area = 0; // pi R^2
 };
 
-[[nodiscard]] inline porosity_result porosity_from_solid(double solid, double circle_area) noexcept {
+/// The one void-ratio convention of mhbs: n = 1 - A_s / area over the area that holds the discs
+/// (the whole circle, or the part of it inside the specimen outline for a circle at an edge), and
+/// e = n / (1 - n); a circle without solid has no void ratio (NaN, "no data"), not an infinite one.
+[[nodiscard]] inline porosity_result porosity_from_solid(double solid, double area) noexcept {
     porosity_result res;
     res.solid_area = solid;
-    res.circle_area = circle_area;
-    res.porosity = circle_area > 0 ? 1.0 - solid / circle_area : 0.0;
+    res.circle_area = area;
+    res.porosity = area > 0 ? 1.0 - solid / area : 0.0;
     const double s = 1.0 - res.porosity;
-    res.void_ratio = s > 0 ? res.porosity / s : INFINITY;
+    res.void_ratio = s > 0 ? res.porosity / s : std::numeric_limits<double>::quiet_NaN();
     return res;
 }
 

@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include "mhbs/io/svg_canvas.hpp"
+#include "mhbs/measure/band_membership.hpp"
 #include "mhbs/measure/field_grid.hpp"
 #include "mhbs/measure/scalar_field.hpp"
 #include "mhbs/measure/shear_band.hpp"
@@ -57,18 +58,18 @@ inline std::string ramp_colour(double u, colour_scale s) {
     return fmt::format("#{:02x}{:02x}{:02x}", c[0], c[1], c[2]);
 }
 
-struct frame {
+struct field_canvas {
     io::svg_canvas canvas;
     io::view_transform t;
     double legend_x;
 };
 
-inline frame open_frame(const grid_layout& g, const field_picture& p, double legend_w) {
+inline field_canvas open_field_canvas(const grid_layout& g, const field_picture& p, double legend_w) {
     const double W = p.width_px, outer = 14, title_h = p.title.empty() ? outer : 40;
     const double area_w = W - 2 * outer - legend_w;
     const double area_h = area_w * (g.y1() - g.y0) / (g.x1() - g.x0);
     const double H = title_h + area_h + outer;
-    frame f{io::svg_canvas(W, H), io::fit_view(g.x0, g.y0, g.x1(), g.y1(), io::pixel_rect{outer, title_h, area_w, area_h}),
+    field_canvas f{io::svg_canvas(W, H), io::fit_view(g.x0, g.y0, g.x1(), g.y1(), io::pixel_rect{outer, title_h, area_w, area_h}),
             W - legend_w};
     if (!p.title.empty()) f.canvas.text(outer, 26, p.title, {16, io::text_anchor::start, "#111", true});
     return f;
@@ -76,13 +77,13 @@ inline frame open_frame(const grid_layout& g, const field_picture& p, double leg
 
 /// Everything between begin_clip and end_clip is cut to the grid rectangle (discs and band lines
 /// beyond the measured region would otherwise spill over the title and legend).
-inline void begin_clip(frame& f, const grid_layout& g) {
+inline void begin_clip(field_canvas& f, const grid_layout& g) {
     f.canvas.clip_rect("grid-area", f.t.px(g.x0), f.t.py(g.y1()), f.t.length(g.x1() - g.x0), f.t.length(g.y1() - g.y0));
     f.canvas.open_group("clip-path=\"url(#grid-area)\"");
 }
-inline void end_clip(frame& f) { f.canvas.close_group(); }
+inline void end_clip(field_canvas& f) { f.canvas.close_group(); }
 
-inline void draw_discs(frame& f, const disc_layer& d, std::string_view fill, double opacity) {
+inline void draw_discs(field_canvas& f, const disc_layer& d, std::string_view fill, double opacity) {
     const std::size_t n = std::min({d.x.size(), d.y.size(), d.r.size()});
     if (n == 0) return;
     f.canvas.open_group(fmt::format("fill=\"{}\" fill-opacity=\"{}\"", fill, opacity));
@@ -90,23 +91,23 @@ inline void draw_discs(frame& f, const disc_layer& d, std::string_view fill, dou
     f.canvas.close_group();
 }
 
-inline void draw_bands(frame& f, const std::vector<band>& bands) {
+inline void draw_bands(field_canvas& f, const std::vector<band>& bands) {
     for (const auto& b : bands) {
-        const double dx = b.end_x - b.start_x, dy = b.end_y - b.start_y, L = std::hypot(dx, dy);
-        if (!(L > 0)) continue;
-        const double nx = -dy / L * 0.5 * b.thickness, ny = dx / L * 0.5 * b.thickness;
-        for (double s : {-1.0, 1.0})
-            f.canvas.line(f.t.px(b.start_x + s * nx), f.t.py(b.start_y + s * ny), f.t.px(b.end_x + s * nx),
-                          f.t.py(b.end_y + s * ny), io::stroke_style{"#000", 1.2, 0.9, "5 4"});
-        f.canvas.line(f.t.px(b.start_x), f.t.py(b.start_y), f.t.px(b.end_x), f.t.py(b.end_y),
-                      io::stroke_style{"#000", 1.6, 0.9});
+        const auto o = band_edges(b);
+        if (!o) continue;
+        auto draw = [&](const band_line& l, const io::stroke_style& style) {
+            f.canvas.line(f.t.px(l.x0), f.t.py(l.y0), f.t.px(l.x1), f.t.py(l.y1), style);
+        };
+        draw(o->lower, io::stroke_style{"#000", 1.2, 0.9, "5 4"});
+        draw(o->upper, io::stroke_style{"#000", 1.2, 0.9, "5 4"});
+        draw(o->centre, io::stroke_style{"#000", 1.6, 0.9});
         f.canvas.text(f.t.px(b.cx) + 6, f.t.py(b.cy) - 6,
                       fmt::format("{:.1f}\u00b0, {:.1f} D50", b.inclination_deg, b.thickness_d50),
                       {12, io::text_anchor::start, "#000", true});
     }
 }
 
-inline void colour_bar(frame& f, double lo, double hi, const field_picture& p, double top) {
+inline void colour_bar(field_canvas& f, double lo, double hi, const field_picture& p, double top) {
     auto& cv = f.canvas;
     const double x = f.legend_x + 10, h = 220, w = 18;
     for (int k = 0; k < 44; ++k) {
@@ -128,7 +129,7 @@ inline void colour_bar(frame& f, double lo, double hi, const field_picture& p, d
 /// symmetric about zero.
 inline void write_field_map_svg(const scalar_field& f, const field_picture& p, const std::string& path) {
     const auto& g = f.grid;
-    auto fr = detail::open_frame(g, p, 120);
+    auto fr = detail::open_field_canvas(g, p, 120);
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (double v : f.value)
         if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
@@ -158,7 +159,7 @@ inline void write_field_map_svg(const scalar_field& f, const field_picture& p, c
 /// (blue), lengths proportional to the values (compression; tension dashed).
 inline void write_stress_crosses_svg(const field_set& f, const field_picture& p, const std::string& path) {
     const auto& g = f.grid;
-    auto fr = detail::open_frame(g, p, 150);
+    auto fr = detail::open_field_canvas(g, p, 150);
     detail::begin_clip(fr, g);
     detail::draw_discs(fr, p.discs, "#9aa386", 0.35);
     double smax = 0;
@@ -193,7 +194,7 @@ inline void write_stress_crosses_svg(const field_set& f, const field_picture& p,
 /// Velocity arrows: one per circle, length proportional to |v| (the largest spans 0.9 cell).
 inline void write_velocity_arrows_svg(const field_set& f, const field_picture& p, const std::string& path) {
     const auto& g = f.grid;
-    auto fr = detail::open_frame(g, p, 150);
+    auto fr = detail::open_field_canvas(g, p, 150);
     detail::begin_clip(fr, g);
     detail::draw_discs(fr, p.discs, "#7f98b0", 0.3);
     double vmax = 0;

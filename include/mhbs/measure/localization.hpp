@@ -35,6 +35,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "mhbs/core/cell_search.hpp"
 #include "mhbs/measure/average_stress.hpp"
 #include "mhbs/measure/circle_porosity.hpp"
 #include "mhbs/measure/field_grid.hpp"
@@ -119,7 +120,7 @@ struct specimen_outline {
 }
 
 /// Pairs (i < j) whose gap is below `gap_fraction` x (r_i + r_j): the contacts of a saved state
-/// (bonded pairs across a gap included up to that gap). Linked cells, O(N).
+/// (bonded pairs across a gap included up to that gap). Linked cells (core/cell_search.hpp), O(N).
 [[nodiscard]] inline std::vector<std::array<std::uint32_t, 2>> geometric_contacts(const disc_state& s,
                                                                                  double gap_fraction = 0.01) {
     std::vector<std::array<std::uint32_t, 2>> out;
@@ -131,24 +132,16 @@ struct specimen_outline {
         x0 = std::min(x0, s.x[k]), x1 = std::max(x1, s.x[k]);
         y0 = std::min(y0, s.y[k]), y1 = std::max(y1, s.y[k]);
     }
-    const double cell = 2 * rmax * (1 + gap_fraction) * 1.0001;
-    const int nx = std::max(1, int((x1 - x0) / cell) + 1), ny = std::max(1, int((y1 - y0) / cell) + 1);
-    std::vector<std::vector<std::uint32_t>> cells(std::size_t(nx) * std::size_t(ny));
-    auto cx = [&](double x) { return std::clamp(int((x - x0) / cell), 0, nx - 1); };
-    auto cy = [&](double y) { return std::clamp(int((y - y0) / cell), 0, ny - 1); };
-    for (std::size_t k = 0; k < n; ++k) cells[std::size_t(cy(s.y[k])) * std::size_t(nx) + std::size_t(cx(s.x[k]))].push_back(std::uint32_t(k));
-    for (std::size_t i = 0; i < n; ++i) {
-        const int ix = cx(s.x[i]), iy = cy(s.y[i]);
-        for (int qy = std::max(0, iy - 1); qy <= std::min(ny - 1, iy + 1); ++qy)
-            for (int qx = std::max(0, ix - 1); qx <= std::min(nx - 1, ix + 1); ++qx)
-                for (std::uint32_t j : cells[std::size_t(qy) * std::size_t(nx) + std::size_t(qx)]) {
-                    if (j <= i) continue;
-                    const double reach = (s.r[i] + s.r[j]) * (1 + gap_fraction);
-                    const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
-                    if (dx * dx + dy * dy <= reach * reach) out.push_back({std::uint32_t(i), j});
-                }
-    }
-    std::sort(out.begin(), out.end());
+    const cell_grid grid{x0, y0, x1, y1, 2 * rmax * (1 + gap_fraction) * 1.0001};
+    auto near = [&](std::size_t i, std::size_t j) {
+        const double reach = (s.r[i] + s.r[j]) * (1 + gap_fraction);
+        const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
+        return dx * dx + dy * dy <= reach * reach;
+    };
+    std::vector<particle_pair> pairs;
+    cell_pairs<false, false>(s.x.data(), s.y.data(), n, grid, near, pairs);  // never periodic: always true
+    out.reserve(pairs.size());
+    for (const auto& p : pairs) out.push_back({p.i, p.j});
     return out;
 }
 
@@ -177,10 +170,10 @@ struct localization_sources {
 };
 
 /// Average stress per circle from contact forces (compression > 0; force on i = -fn n + fs t):
-/// contacts are matched to discs by their exact centre coordinates (both files print the same
-/// doubles with 17 digits).
+/// contacts name their discs by index (files from before the indices were saved are matched by
+/// exact centre coordinates: both files print the same doubles with 17 digits).
 inline void add_contact_force_stress(field_set& f, const disc_state& s, const specimen_outline& outline,
-                                    const std::vector<contact_force>& forces, localization_sources& src) {
+                                    const std::vector<saved_contact_force>& forces, localization_sources& src) {
     struct key_hash {
         std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& k) const noexcept {
             return std::size_t(k.first * 0x9E3779B97F4A7C15ull ^ (k.second + 0x7F4A7C15ull + (k.first << 6)));
@@ -192,15 +185,28 @@ inline void add_contact_force_stress(field_set& f, const disc_state& s, const sp
         std::memcpy(&b, &y, 8);
         return std::pair{a, b};
     };
-    std::unordered_map<std::pair<std::uint64_t, std::uint64_t>, std::uint32_t, key_hash> index;
-    index.reserve(s.size() * 2);
-    for (std::size_t k = 0; k < s.size(); ++k) index[key(s.x[k], s.y[k])] = std::uint32_t(k);
     struct matched {
         std::uint32_t i, j;
         double fn, fs;
     };
     std::vector<matched> m;
+    const bool indexed = !forces.empty() && std::all_of(forces.begin(), forces.end(), [](const auto& c) { return c.has_index; });
+    if (indexed) {
+        // The file names its discs: no matching by coordinates.
+        for (const auto& c : forces) {
+            if (c.i >= s.size() || c.j >= s.size() || c.i == c.j)
+                throw invalid_parameter("contacts file disc index", double(std::max(c.i, c.j)),
+                                        fmt::format("two different discs below the state's {} discs", s.size()));
+            m.push_back({c.i, c.j, c.fn, c.fs});
+        }
+    }
+    std::unordered_map<std::pair<std::uint64_t, std::uint64_t>, std::uint32_t, key_hash> index;
+    if (!indexed) {
+        index.reserve(s.size() * 2);
+        for (std::size_t k = 0; k < s.size(); ++k) index[key(s.x[k], s.y[k])] = std::uint32_t(k);
+    }
     for (const auto& c : forces) {
+        if (indexed) break;
         const auto a = index.find(key(c.xi, c.yi)), b = index.find(key(c.xj, c.yj));
         if (a == index.end() || b == index.end()) {
             ++src.contacts_unmatched;
@@ -229,7 +235,8 @@ inline void add_contact_force_stress(field_set& f, const disc_state& s, const sp
         const double inside = outline.inside_area(circle);
         if (ends == 0 || !(solid > 0) || inside < 0.5 * circle.area()) continue;
         const auto por = circle_porosity(circle, s.x.data(), s.y.data(), s.r.data(), s.size());
-        const double n = std::clamp(1.0 - por.solid_area / inside, 0.0, 1.0);
+        // The stress formula's solid fraction 1 - n must lie in [0, 1] even where discs poke out of the outline.
+        const double n = std::clamp(porosity_from_solid(por.solid_area, inside).porosity, 0.0, 1.0);
         f.set_stress(k, detail::finish_stress(sum, solid, n));
     }
 }
@@ -242,7 +249,7 @@ inline void add_contact_force_stress(field_set& f, const disc_state& s, const sp
                                                    const std::vector<std::array<std::uint32_t, 2>>& pairs,
                                                    const std::vector<broken_bond>* bonds_ref,
                                                    const std::vector<broken_bond>* bonds_now,
-                                                   const std::vector<contact_force>* forces, localization_sources& src) {
+                                                   const std::vector<saved_contact_force>* forces, localization_sources& src) {
     if (ref.size() != now.size())
         throw invalid_parameter("states", fmt::format("state {} has {} discs, state {} has {}", ref.state, ref.size(),
                                                       now.state, now.size()));
@@ -259,8 +266,7 @@ inline void add_contact_force_stress(field_set& f, const disc_state& s, const sp
         f.discs[k] = double(m);
         if (inside < 0.5 * c.area()) continue;
         const auto por = circle_porosity(c, now.x.data(), now.y.data(), now.r.data(), now.size());
-        const double n = 1.0 - por.solid_area / inside;
-        f.void_ratio[k] = n < 1 ? n / (1 - n) : no_data;
+        f.void_ratio[k] = porosity_from_solid(por.solid_area, inside).void_ratio;
         f.coordination[k] = m ? z / double(m) : no_data;
     }
     add_velocity(f, ref.x, ref.y, now.x, now.y, 1.0);

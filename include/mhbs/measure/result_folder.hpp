@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstddef>
 #include <cstdlib>
 #include <filesystem>
@@ -43,10 +44,14 @@ struct broken_bond {
     int mode = 0;
 };
 
-/// A force-carrying contact by the centres of its discs: force on i = -fn n + fs t, n from i to j,
-/// t = (-n_y, n_x). Files written before the shear force was saved have no fs column (fs = 0).
-struct contact_force {
+/// A force-carrying contact as saved: the centres of its discs, force on i = -fn n + fs t, n from i
+/// to j, t = (-n_y, n_x), and the discs' indices (rows of particles_<S>.csv). Files written before
+/// the shear force was saved have no fs column (fs = 0); before the indices were saved, none
+/// (has_index false: readers match the discs by their centres).
+struct saved_contact_force {
     double xi = 0, yi = 0, xj = 0, yj = 0, fn = 0, fs = 0;
+    std::uint32_t i = 0, j = 0;
+    bool has_index = false;
 };
 
 namespace detail {
@@ -155,21 +160,36 @@ namespace detail {
 
 /// Force-carrying contacts at a state; empty when the file is missing. `with_shear` tells whether
 /// the file has the shear force column (older result folders have the normal force only).
-[[nodiscard]] inline std::vector<contact_force> read_contact_forces(const std::string& dir, char state,
+[[nodiscard]] inline std::vector<saved_contact_force> read_contact_forces(const std::string& dir, char state,
                                                                     bool* available = nullptr,
                                                                     bool* with_shear = nullptr) {
     const std::string path = state_file(dir, "contacts", state);
     const bool ok = std::filesystem::exists(path);
     if (available) *available = ok;
     if (with_shear) *with_shear = false;
-    std::vector<contact_force> out;
+    std::vector<saved_contact_force> out;
     if (!ok) return out;
     const bool shear = contact_forces_have_shear(dir, state);
     if (with_shear) *with_shear = shear;
+    const bool indexed = detail::has_header(path, {"x_i", "y_i", "x_j", "y_j", "fn", "fs", "i", "j"});
     std::vector<std::string> columns{"x_i", "y_i", "x_j", "y_j", "fn"};
     if (shear) columns.push_back("fs");
-    for (const auto& row : detail::read_numeric_csv(path, columns))
-        out.push_back({row[0], row[1], row[2], row[3], row[4], shear ? row[5] : 0.0});
+    if (indexed) columns.insert(columns.end(), {"i", "j"});
+    std::size_t line = 1;
+    for (const auto& row : detail::read_numeric_csv(path, columns)) {
+        ++line;
+        saved_contact_force c{row[0], row[1], row[2], row[3], row[4], shear ? row[5] : 0.0};
+        if (indexed) {
+            for (const double v : {row[6], row[7]})
+                if (!(v >= 0 && v < 4294967296.0 && v == std::floor(v)))
+                    throw invalid_parameter(fmt::format("'{}' row {} disc index", path, line), v,
+                                            "a whole number >= 0 (a row of particles_<S>.csv)");
+            c.i = std::uint32_t(row[6]);
+            c.j = std::uint32_t(row[7]);
+            c.has_index = true;
+        }
+        out.push_back(c);
+    }
     return out;
 }
 

@@ -279,13 +279,16 @@ private:
     }
 
     /// Centres of each force-carrying pair with its normal and shear force: the full contact force,
-    /// which the average stress of spec section 9 needs (force on i = -fn n + fs t, t = (-n_y, n_x)).
-    static std::vector<std::array<double, 6>> contact_rows(const specimen_snapshot& s) {
-        std::vector<std::array<double, 6>> rows;
+    /// which the average stress of spec section 9 needs (force on i = -fn n + fs t, t = (-n_y, n_x)),
+    /// then the pair's disc indices (rows of particles_<S>.csv, from 0), so a reader never has to
+    /// match discs by coordinates. The index columns come last: older readers read the first six.
+    static std::vector<std::array<double, 8>> contact_rows(const specimen_snapshot& s) {
+        std::vector<std::array<double, 8>> rows;
         rows.reserve(s.contact_pairs.size());
         for (std::size_t k = 0; k < s.contact_pairs.size(); ++k) {
             const auto [i, j] = s.contact_pairs[k];
-            rows.push_back({s.x[i], s.y[i], s.x[j], s.y[j], s.contact_forces[k][0], s.contact_forces[k][1]});
+            rows.push_back({s.x[i], s.y[i], s.x[j], s.y[j], s.contact_forces[k][0], s.contact_forces[k][1], double(i),
+                            double(j)});
         }
         return rows;
     }
@@ -295,7 +298,7 @@ private:
         write_vtk(s, std::string(1, s.state));
         states_pvd_.add(s.eps_a, fmt::format("particles_{}.vtp", s.state));
         write_rows(fmt::format("{}/broken_bonds_{}.csv", dir_, s.state), "x,y,mode", s.broken_bonds);
-        write_rows(fmt::format("{}/contacts_{}.csv", dir_, s.state), "x_i,y_i,x_j,y_j,fn,fs", contact_rows(s));
+        write_rows(fmt::format("{}/contacts_{}.csv", dir_, s.state), "x_i,y_i,x_j,y_j,fn,fs,i,j", contact_rows(s));
         if (pictures_ && picture_states_.find(s.state) != std::string::npos) pictures_(s, dir_);
     }
 };
