@@ -16,11 +16,11 @@
 
 #include <fmt/format.h>
 
+#include "common/run_main.hpp"
 #include "mhbs/hydrate/hydrate.hpp"
 
 namespace {
 
-constexpr int exit_usage = 2;
 constexpr double mu_b = 0.5;  // bond friction coefficient (spec section 4, Table 3)
 
 constexpr std::string_view usage = R"(usage: mh_properties --temperature K --water-pressure Pa [options]
@@ -44,9 +44,7 @@ options:
 Forces are per metre of disc thickness (2D, unit thickness).
 )";
 
-struct usage_error {
-    std::string message;
-};
+using mhbs_examples::usage_error;
 
 struct options {
     std::optional<double> temperature;
@@ -385,37 +383,28 @@ bool write_plot_svg(const options& o, const result& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    options o;
-    result r{};
-    try {
-        o = parse_arguments(argc, argv);
+    return mhbs_examples::run_main("mh_properties", [&] {
+        const options o = parse_arguments(argc, argv);
         if (o.help) {
             fmt::print("{}", usage);
             return 0;
         }
         validate(o);
-        r = compute(o);
-    } catch (const usage_error& e) {
-        fmt::print(stderr, "mh_properties: {}\nrun 'mh_properties --help' for usage\n", e.message);
-        return exit_usage;
-    } catch (const mhbs::invalid_parameter& e) {  // inputs passed the flag checks but not the model's
-        fmt::print(stderr, "mh_properties: {}\n", e.what());
-        return exit_usage;
-    }
+        const result r = compute(o);  // inputs that pass the flag checks but not the model's: exit 2
+        if (o.json)
+            print_json(o, r);
+        else
+            print_table(o, r);
 
-    if (o.json)
-        print_json(o, r);
-    else
-        print_table(o, r);
-
-    int status = 0;
-    if (!o.envelope_csv.empty() && !write_envelope_csv(o, r)) {
-        fmt::print(stderr, "mh_properties: cannot write --envelope file '{}'\n", o.envelope_csv);
-        status = 1;
-    }
-    if (!o.plot_svg.empty() && !write_plot_svg(o, r)) {
-        fmt::print(stderr, "mh_properties: cannot write --plot file '{}'\n", o.plot_svg);
-        status = 1;
-    }
-    return status;
+        int status = 0;
+        if (!o.envelope_csv.empty() && !write_envelope_csv(o, r)) {
+            fmt::print(stderr, "mh_properties: cannot write --envelope file '{}'\n", o.envelope_csv);
+            status = 1;
+        }
+        if (!o.plot_svg.empty() && !write_plot_svg(o, r)) {
+            fmt::print(stderr, "mh_properties: cannot write --plot file '{}'\n", o.plot_svg);
+            status = 1;
+        }
+        return status;
+    }, "run 'mh_properties --help' for usage");
 }

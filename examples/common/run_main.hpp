@@ -17,12 +17,14 @@ namespace mhbs_examples {
 inline constexpr int exit_usage = 2;  // bad options or parameters, refused before any work
 inline constexpr int exit_failed = 1;  // a run that started and stopped
 
+/// usage_hint: a line printed after a usage error (e.g. where the help is).
 template <class Body>
-int run_main(std::string_view program, Body&& body) noexcept {
+int run_main(std::string_view program, Body&& body, std::string_view usage_hint = {}) noexcept {
     try {
         return body();
     } catch (const usage_error& e) {
         fmt::print(stderr, "{}: {}\n", program, e.what());
+        if (!usage_hint.empty()) fmt::print(stderr, "{}\n", usage_hint);
         return exit_usage;
     } catch (const mhbs::invalid_parameter& e) {
         fmt::print(stderr, "{}: {}\n", program, e.what());

@@ -13,7 +13,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 namespace bond_test {
 

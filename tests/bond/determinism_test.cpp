@@ -6,7 +6,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 namespace {
 

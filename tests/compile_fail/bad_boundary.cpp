@@ -1,6 +1,7 @@
 // Must not compile: a type that is not a boundary is rejected by simulation<>'s static_assert,
 // "mhbs: Config::boundary does not satisfy mhbs::boundary::Boundary".
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 struct not_a_boundary {};
 

@@ -2,7 +2,8 @@
 // "mhbs: Config::contact_law does not satisfy mhbs::contact::ContactLaw".
 #include <cstddef>
 
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 struct not_a_law {
     static constexpr std::size_t history_size = 1;

@@ -1,6 +1,7 @@
 // Must not compile: an integrator without step() is rejected by simulation<>'s static_assert,
 // "mhbs: Config::integrator does not satisfy mhbs::integrate::Integrator".
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 struct not_an_integrator {
     struct parameters {

@@ -1,6 +1,7 @@
 // Must not compile: a neighbour search without a skin or candidates() is rejected by
 // simulation<>'s static_assert, "mhbs: Config::neighbour does not satisfy mhbs::neighbour::NeighbourSearch".
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 struct not_a_search {
     struct parameters {

@@ -2,7 +2,8 @@
 // failure of the bad_* targets comes from the policy, not from the set-up. The law written
 // outside mhbs satisfies ContactLaw, and so it compiles in the engine: constructing and stepping
 // the simulation instantiates every member the engine calls.
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 #include "wrapped_law.hpp"
 
 using good = mhbs::simulation<mhbs::scene_config<double, mhbs::contact::frictional_law>>;

@@ -4,7 +4,8 @@
 
 #include <cstddef>
 
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 struct wrapped_law {
     using base = mhbs::contact::frictional_law;

@@ -4,7 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 namespace {
 

@@ -4,7 +4,8 @@
 // readable static_assert, is in tests/compile_fail.
 #include <catch2/catch.hpp>
 
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 namespace {
 

@@ -13,7 +13,8 @@
 #include <cstddef>
 #include <optional>
 
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 namespace {
 

@@ -7,7 +7,8 @@
 #include <random>
 
 #include "engine/engine_support.hpp"
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 namespace {
 

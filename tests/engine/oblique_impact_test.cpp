@@ -16,7 +16,8 @@
 #include <numbers>
 
 #include "engine/engine_support.hpp"
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 namespace {
 

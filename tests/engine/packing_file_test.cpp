@@ -11,7 +11,9 @@
 #include <unistd.h>
 
 #include "engine/engine_support.hpp"
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/io/packing_file.hpp"
+#include "mhbs/scene/scene.hpp"
 
 namespace {
 

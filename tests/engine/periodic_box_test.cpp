@@ -6,7 +6,8 @@
 #include <cmath>
 #include <memory>
 
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 namespace {
 

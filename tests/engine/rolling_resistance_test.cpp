@@ -14,7 +14,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 namespace {
 

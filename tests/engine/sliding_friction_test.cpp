@@ -17,7 +17,8 @@
 #include <vector>
 
 #include "engine/engine_support.hpp"
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 namespace {
 

@@ -20,7 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 namespace {
 

@@ -8,7 +8,8 @@
 #include <string>
 
 #include "engine/engine_support.hpp"
-#include "mhbs/mhbs.hpp"
+#include "mhbs/core/core.hpp"
+#include "mhbs/scene/scene.hpp"
 
 namespace {
 
