@@ -1,6 +1,7 @@
 // biaxial: the researcher's main job. Builds a specimen, consolidates it under a confining
 // pressure, bonds it with hydrate for (T, sigma_w), shears it, and writes the results folder
 // (history.csv, summary.json, pictures) as it goes.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
@@ -41,9 +42,9 @@ arguments make_arguments() {
             {"consolidation-rate", "1/s",
              "largest platen strain rate while consolidating (default twice --strain-rate; fix it to keep one "
              "specimen across a rate study)", false},
-            {"sample-strain", "eps", "axial strain between history rows (default 1e-4)", false},
+            {"sample-strain", "eps", "axial strain between history rows (default 1e-4, at most a tenth of --max-strain)", false},
             {"frame-strain", "eps",
-             "axial strain between frames of vtk/particles.pvd and frames/ (default 0.005; 0: none)", false},
+             "axial strain between frames of vtk/particles.pvd and frames/ (default 0.005, at most --max-strain; 0: none)", false},
             {"dt", "s|auto", "time step: a fixed value (refused above the stability bound) or auto (default)", false},
             {"dt-safety", "f", "automatic time step as this fraction of dt_crit (default 0.8)", false},
             {"density-scaling", "F", "multiply masses and inertias by F (quasi-static runs; default 1)", false},
@@ -66,7 +67,7 @@ arguments make_arguments() {
             {"phase", "paper|signed", "phase-distance policy of the hydrate properties (default paper)", false},
             {"packing", "FILE", "read the specimen from a packing file instead of generating it", false},
             {"out", "DIR", "results folder (default out/biaxial)", false},
-            {"threads", "N", "OpenMP threads (default: all cores)", false},
+            {"threads", "N", "OpenMP threads, 1 to the hardware threads of this machine (default: all)", false},
             {"quiet", "", "no progress output", true},
         });
 }
@@ -169,7 +170,7 @@ int main(int argc, char** argv) {
         auto settings = settings_from(args);
         const std::string out = args.text("out", "out/biaxial");
         settings.validate();
-        const double frame_strain = args.number("frame-strain", 0.005);
+        const double frame_strain = args.number("frame-strain", std::min(0.005, settings.max_strain));
         mhbs::require_in_closed("--frame-strain", frame_strain, 0.0, settings.max_strain);
         const bool quiet = args.has("quiet");
         const bool check_rate = args.has("check-rate");

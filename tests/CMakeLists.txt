@@ -24,6 +24,8 @@ endforeach()
 if(TARGET biaxial)
   add_test(NAME protocol.kill_midway_keeps_complete_rows
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/kill_midway.sh $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/kill_midway)
+  add_test(NAME protocol.cli_defaults_adapt_and_conflicts_are_refused
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/cli_defaults.sh $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/cli_defaults)
 endif()
 
 add_subdirectory(compile_fail)

@@ -2,8 +2,13 @@
 // names, defaults and checks, so a knob run and a biaxial run of the same options are the same test.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <thread>
+
+#include <fmt/format.h>
 
 #include "arguments.hpp"
 #include "mhbs/core/error.hpp"
@@ -31,12 +36,19 @@ inline mhbs::protocol::biaxial_settings common_biaxial_settings(const arguments&
     s.confining = a.number("confining", 1.0e6);
     s.strain_rate = a.number("strain-rate", d.strain_rate);
     s.max_strain = a.number("max-strain", 0.15);
-    s.sample_strain = a.number("sample-strain", 1.0e-4);
+    // Defaults adapt to an explicit --max-strain (a short test keeps at least ten rows and a start
+    // ramp inside it); only explicit values that conflict are refused, by validate().
+    s.sample_strain = a.number("sample-strain", std::min(1.0e-4, 0.1 * s.max_strain));
+    if (s.max_strain < 2 * s.ramp_strain) s.ramp_strain = 0.5 * s.max_strain;
     s.l_cr = 6.0e-4;
     s.l_min = 0.1 * s.l_cr;
     s.time_step.safety = a.number("dt-safety", d.dt_safety);
     s.time_step.density_scaling = a.number("density-scaling", d.density_scaling);
     s.threads = int(a.integer("threads", 0));
+    // More threads than the machine has only makes OpenMP teams spin against each other.
+    const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+    const std::string why = fmt::format(" (the hardware threads of this machine; 0 or absent: all {})", cores);
+    if (s.threads != 0) mhbs::require_in_closed("--threads", double(s.threads), 1.0, double(cores), why.c_str());
     s.specimen.threads = s.threads;
     return s;
 }

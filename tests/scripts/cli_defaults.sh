@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# biaxial's command line: defaults adapt to explicit values, explicit conflicts and oversubscribing
+# thread counts are refused (exit 2, the option named) before any work.
+# Usage: cli_defaults.sh path/to/biaxial work-dir
+set -uo pipefail
+biaxial=$1
+dir=$2
+rm -rf "$dir"
+mkdir -p "$dir"
+fail() { echo "FAIL: $*"; exit 1; }
+expect_refused() {  # expect_refused NAME-IN-MESSAGE args...
+  local name=$1
+  shift
+  "$biaxial" "$@" --out "$dir/refused" >"$dir/out.txt" 2>&1
+  local rc=$?
+  ((rc == 2)) || fail "'$*' exited with $rc, expected 2: $(cat "$dir/out.txt")"
+  grep -q -- "$name" "$dir/out.txt" || fail "'$*' did not name $name: $(cat "$dir/out.txt")"
+  [[ ! -e $dir/refused ]] || fail "'$*' wrote $dir/refused although it was refused"
+}
+cores=$(nproc)
+expect_refused "--threads" --threads 999
+expect_refused "--threads" --threads $((cores + 1))
+expect_refused "--threads" --threads -1
+expect_refused "--frame-strain" --max-strain 0.001 --frame-strain 0.005
+expect_refused "sample_strain" --max-strain 0.001 --sample-strain 0.002
+# --max-strain alone: frame and sample intervals and the start ramp shrink to fit.
+OMP_NUM_THREADS=1 "$biaxial" --particles 60 --strain-rate 2 --max-strain 0.0005 --threads 1 --quiet \
+  --out "$dir/short" >"$dir/short.txt" 2>&1 || fail "--max-strain 0.0005 alone was refused: $(cat "$dir/short.txt")"
+[[ -s $dir/short/summary.json ]] || fail "the short run wrote no summary.json"
+rows=$(($(wc -l <"$dir/short/history.csv") - 1))
+((rows >= 10)) || fail "the short run has $rows history rows, expected at least 10"
+echo "refusals named their options; --max-strain 0.0005 alone ran with $rows rows"
