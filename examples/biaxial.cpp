@@ -18,6 +18,7 @@
 #include "mhbs/protocol/rate_check.hpp"
 #include "mhbs/protocol/biaxial_output.hpp"
 #include "mhbs/protocol/biaxial_protocol.hpp"
+#include "mhbs/protocol/checkpoint.hpp"
 
 namespace {
 
@@ -67,6 +68,13 @@ arguments make_arguments() {
             {"phase", "paper|signed", "phase-distance policy of the hydrate properties (default paper)", false},
             {"packing", "FILE", "read the specimen from a packing file instead of generating it", false},
             {"out", "DIR", "results folder (default out/biaxial)", false},
+            {"checkpoint-every", "eps",
+             "write a checkpoint into OUT/checkpoints each time the axial strain grows by eps while shearing "
+             "(and every --checkpoint-steps steps while consolidating); the newest two are kept", false},
+            {"checkpoint-steps", "N", "steps between checkpoints while consolidating (default 50000 with --checkpoint-every)",
+             false},
+            {"resume", "DIR", "continue the run in DIR from its newest valid checkpoint (its options come from the "
+             "checkpoint; only --threads and --quiet may be given)", false},
             {"threads", "N", "OpenMP threads, 1 to the hardware threads of this machine (default: all)", false},
             {"quiet", "", "no progress output", true},
         });
@@ -116,15 +124,17 @@ mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
 }
 
 
+/// One test into `out`, from its start or (from != nullptr) from a checkpoint of it.
 mhbs::protocol::biaxial_result run_one(const mhbs::protocol::biaxial_settings& settings, const std::string& out,
-                                       double frame_strain, bool quiet) {
+                                       double frame_strain, bool quiet, const mhbs::protocol::checkpoint_settings& ck,
+                                       const mhbs::protocol::checkpoint_file* from = nullptr) {
     // Constructing the test checks the hydrate state before any work or file.
     using any_test = std::variant<mhbs::protocol::biaxial_test, mhbs::protocol::rigid_biaxial_test>;
     any_test test = settings.sides == mhbs::protocol::side_choice::membrane ? any_test(std::in_place_index<0>, settings)
                                                                              : any_test(std::in_place_index<1>, settings);
-    mhbs::protocol::biaxial_output output(out, settings);
+    mhbs::protocol::biaxial_output output(out, settings, from != nullptr);
     mhbs::protocol::attach_pictures(output);
-    output.set_frame_strain(frame_strain);
+    if (!from) output.set_frame_strain(frame_strain);
     mhbs::protocol::biaxial_observer terminal;
     if (!quiet) {
         terminal.log = [](const std::string& stage, const std::string& msg) { fmt::print(stderr, "[{}] {}\n", stage, msg); };
@@ -140,7 +150,9 @@ mhbs::protocol::biaxial_result run_one(const mhbs::protocol::biaxial_settings& s
                            m.step, m.sigma_1 / 1e3, m.unbalanced_ratio, steps_per_second);
         };
     }
-    const auto res = std::visit([&](auto& t) { return t.run(output.observer(terminal)); }, test);
+    const auto res = std::visit(
+        [&](auto& t) { return from ? t.resume(*from, output.observer(terminal), ck) : t.run(output.observer(terminal), ck); },
+        test);
     output.finish(res);
     const auto& last = res.history.back();
     fmt::print("peak q {:.1f} kPa at eps_a {:.2f} %, residual q {:.1f} kPa, bonds {} initial / {} broken "
@@ -159,6 +171,26 @@ mhbs::protocol::biaxial_result run_one(const mhbs::protocol::biaxial_settings& s
 
 }  // namespace
 
+/// --resume DIR: the checkpoint's run, with --threads and --quiet the only options allowed.
+int resume_run(const arguments& args) {
+    for (const auto& name : args.given())
+        if (name != "resume" && name != "threads" && name != "quiet")
+            throw usage_error(fmt::format("--{} cannot be given with --resume: the run's options come from its checkpoint", name));
+    const std::string dir = args.text("resume", "");
+    std::vector<std::string> report;
+    const auto file = mhbs::protocol::newest_valid_checkpoint(dir + "/checkpoints", "", report);
+    for (const auto& line : report) fmt::print(stderr, "[resume] {}\n", line);
+    auto settings = mhbs::protocol::biaxial_test::settings_of(file);
+    if (args.has("threads")) {
+        settings.threads = mhbs_examples::common_biaxial_settings(args).threads;  // checked like a fresh run's
+        settings.specimen.threads = settings.threads;
+    }
+    mhbs::protocol::checkpoint_settings ck;
+    ck.directory = dir + "/checkpoints";
+    run_one(settings, dir, 0.0, args.has("quiet"), ck, &file);
+    return 0;
+}
+
 int main(int argc, char** argv) {
     return mhbs_examples::run_main("biaxial", [&] {
         arguments args = make_arguments();
@@ -167,6 +199,7 @@ int main(int argc, char** argv) {
             fmt::print("{}", args.usage());
             return 0;
         }
+        if (args.has("resume")) return resume_run(args);
         auto settings = settings_from(args);
         const std::string out = args.text("out", "out/biaxial");
         settings.validate();
@@ -174,17 +207,28 @@ int main(int argc, char** argv) {
         mhbs::require_in_closed("--frame-strain", frame_strain, 0.0, settings.max_strain);
         const bool quiet = args.has("quiet");
         const bool check_rate = args.has("check-rate");
+        mhbs::protocol::checkpoint_settings ck;
+        if (args.has("checkpoint-every")) {
+            if (check_rate) throw usage_error("--checkpoint-every cannot be combined with --check-rate (two runs in one)");
+            ck.directory = out + "/checkpoints";
+            ck.every_strain = args.number("checkpoint-every", 0.0);
+            mhbs::require_in_open_closed("--checkpoint-every", ck.every_strain, 0.0, settings.max_strain);
+            ck.every_steps = args.integer("checkpoint-steps", 50000);
+            mhbs::require_in_closed("--checkpoint-steps", double(ck.every_steps), 0.0, 1e12);
+        } else if (args.has("checkpoint-steps")) {
+            throw usage_error("--checkpoint-steps needs --checkpoint-every");
+        }
         // The halving check shears the same specimen twice: fix the consolidation rate for both runs.
         if (check_rate && settings.consolidation_rate == 0) settings.consolidation_rate = 2 * settings.strain_rate;
         try {
-            const auto first = run_one(settings, out, frame_strain, quiet);
+            const auto first = run_one(settings, out, frame_strain, quiet, ck);
             if (check_rate) {
                 auto half = settings;
                 half.strain_rate = 0.5 * settings.strain_rate;
                 const std::string half_out = out + "/half_rate";
                 if (!quiet)
                     fmt::print(stderr, "[check-rate] the same specimen at {:.4g} 1/s into {}\n", half.strain_rate, half_out);
-                const auto second = run_one(half, half_out, frame_strain, quiet);
+                const auto second = run_one(half, half_out, frame_strain, quiet, {});
                 const auto check = mhbs::protocol::halving_check(first, second, settings.strain_rate);
                 check.to_json().save(out + "/rate_check.json");
                 fmt::print("{}\n", check.describe());

@@ -14,6 +14,7 @@ foreach(area IN LISTS mhbs_test_areas)
       add_executable(test_${area} ${area_sources} $<TARGET_OBJECTS:mhbs_catch_main>)
       target_link_libraries(test_${area} PRIVATE mhbs::mhbs mhbs_own_flags Catch2::Catch2)
       target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_compile_definitions(test_${area} PRIVATE MHBS_PROJECT_VERSION="${PROJECT_VERSION}")
       # One OpenMP thread per test process: ctest runs tests side by side, and oversubscribed
       # OpenMP teams spin. Tests of thread counts set them explicitly.
       catch_discover_tests(test_${area} TEST_PREFIX "${area}: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
@@ -24,6 +25,8 @@ endforeach()
 if(TARGET biaxial)
   add_test(NAME protocol.kill_midway_keeps_complete_rows
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/kill_midway.sh $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/kill_midway)
+  add_test(NAME protocol.resume_after_sigkill_is_bit_exact
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/resume_bit_exact.sh $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/resume_bit_exact)
   add_test(NAME protocol.cli_defaults_adapt_and_conflicts_are_refused
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/cli_defaults.sh $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/cli_defaults)
 endif()

@@ -56,6 +56,12 @@ public:
     }
 
     [[nodiscard]] bool help() const { return has("help"); }
+    /// The names of the options given, in name order.
+    [[nodiscard]] std::vector<std::string> given() const {
+        std::vector<std::string> names;
+        for (const auto& [name, value] : values_) names.push_back(name);
+        return names;
+    }
     [[nodiscard]] bool has(const std::string& name) const { return values_.count(name) > 0; }
 
     [[nodiscard]] std::string text(const std::string& name, const std::string& fallback) const {

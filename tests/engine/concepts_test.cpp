@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "mhbs/core/core.hpp"
+#include "mhbs/core/version.hpp"
 #include "mhbs/scene/scene.hpp"
 
 namespace {
@@ -74,4 +75,9 @@ TEST_CASE("policy concepts and history layout (compile time)", "[engine][concept
     CHECK(r.contacts().history.size() == 2);
     CHECK(f.contacts().size() == 1);
     CHECK(r.contacts().size() == 1);
+}
+
+TEST_CASE("the library version is the CMake project's", "[engine][version]") {
+    // Checkpoints record and check it (protocol/checkpoint.hpp).
+    CHECK(mhbs::library_version == std::string_view(MHBS_PROJECT_VERSION));
 }

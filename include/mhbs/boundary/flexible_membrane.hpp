@@ -64,6 +64,10 @@ public:
     struct chain {
         std::vector<double> x, y, vx, vy, fx, fy;
         double rest_length = 0;
+        template <class Ar>
+        void serialize(Ar& ar) {
+            ar(x)(y)(vx)(vy)(fx)(fy)(rest_length);
+        }
     };
 
     flexible_membrane() = default;
@@ -100,6 +104,11 @@ public:
     // --- the biaxial interface ---------------------------------------------------------------
 
     [[nodiscard]] const membrane_settings& settings() const noexcept { return s_; }
+
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(s_)(platens_)(chains_)(near_)(self_near_)(mass_)(chain_moved_)(lateral_load_)(end_load_);
+    }
     void set_confining(double sigma_3) {
         require_non_negative("membrane.confining", sigma_3);
         s_.confining = sigma_3;

@@ -143,6 +143,11 @@ public:
         moved_since_rebuild_ += fastest;
     }
 
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(walls)(near_)(moved_since_rebuild_);
+    }
+
     /// Largest wall travel since the last rebuild (m), for the Verlet rebuild trigger.
     [[nodiscard]] double displacement_since_rebuild() const noexcept { return moved_since_rebuild_; }
 

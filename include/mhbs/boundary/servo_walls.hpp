@@ -55,6 +55,11 @@ public:
     // --- the biaxial interface (as flexible_membrane) -------------------------------------------
 
     [[nodiscard]] const servo_wall_settings& settings() const noexcept { return s_; }
+
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(s_)(walls_)(mean_diameter_);
+    }
     void set_confining(double sigma_3) {
         require_non_negative("walls.confining", sigma_3);
         s_.confining = sigma_3;

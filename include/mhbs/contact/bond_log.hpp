@@ -29,6 +29,11 @@ struct bond_log {
         return broken[1] + broken[2] + broken[3] + broken[4];
     }
 
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(formed)(broken)(events)(tag);
+    }
+
     void record(std::uint32_t i, std::uint32_t j, bond_failure mode, std::int64_t step, double time) {
         ++broken[std::size_t(mode)];
         events.push_back({i, j, mode, step, time, tag});

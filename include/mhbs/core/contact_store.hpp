@@ -58,6 +58,12 @@ public:
         return h;
     }
 
+    /// Rows, history, the last forces and the incidence index, for checkpoints (core/archive.hpp).
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(i)(j)(history)(fn)(fs)(m)(fx)(fy)(offsets)(incidence)(count_);
+    }
+
     /// Replaces the rows by `candidates` (sorted, unique), carrying the history of pairs present
     /// before. Old rows for which keep(row) is true survive even when not a candidate.
     template <class KeepAlive>

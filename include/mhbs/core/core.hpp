@@ -2,6 +2,7 @@
 #pragma once
 
 #include "mhbs/core/aligned_vector.hpp"
+#include "mhbs/core/archive.hpp"
 #include "mhbs/core/cell_search.hpp"
 #include "mhbs/core/contact_store.hpp"
 #include "mhbs/core/error.hpp"
@@ -12,4 +13,5 @@
 #include "mhbs/core/particle_store.hpp"
 #include "mhbs/core/state_hash.hpp"
 #include "mhbs/core/time_step.hpp"
+#include "mhbs/core/version.hpp"
 #include "mhbs/core/warning.hpp"

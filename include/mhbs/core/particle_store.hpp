@@ -65,6 +65,12 @@ struct particle_store {
         return e;
     }
 
+    /// Every column and the count, for checkpoints (core/archive.hpp).
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(x)(y)(vx)(vy)(w)(rotation)(fx)(fy)(torque)(r)(inv_m)(inv_inertia)(count_);
+    }
+
     void reserve(std::size_t n) {
         for (auto* c : columns()) c->reserve(padded_size<S>(n));
     }

@@ -49,6 +49,11 @@ struct critical_step {
     bool rotational = false;
     bool boundary_disc = false;  // set by a boundary's own discs (membrane chain)
 
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(dt)(particle)(stiffness)(rotational)(boundary_disc);
+    }
+
     [[nodiscard]] std::string describe() const {
         return fmt::format("dt_crit = {:.4g} s, set by {} {} ({} stiffness {:.4g} {})", dt,
                            boundary_disc ? "boundary disc" : "particle", particle,

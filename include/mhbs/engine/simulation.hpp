@@ -218,6 +218,16 @@ public:
         return contact_law::bond_at(contacts_.history_columns().data(), k);
     }
 
+    /// The whole dynamic state (discs, contacts with their history, boundary, time, step count,
+    /// time-step bound, bond log), for checkpoints (core/archive.hpp). The settings are not in it:
+    /// a simulation built with the same settings reads it back and continues bit for bit.
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(particles_)(contacts_)(boundary_)(travel_bound_)(critical_)(dt_)(time_)(r_min_)(steps_)(rebuilds_);
+        ar(force_rebuild_)(bonds_formed_);
+        if constexpr (contact_law::has_bond) ar(bonds_);
+    }
+
     /// Rebuilds contacts now with a wider margin (e.g. to find pairs across a gap for bonding).
     void rebuild(double extra_margin = 0.0) {
         const thread_scope threads(settings_.threads);

@@ -238,6 +238,10 @@ public:
     struct entry {
         double timestep = 0;
         std::string file{};
+        template <class Ar>
+        void serialize(Ar& ar) {
+            ar(timestep)(file);
+        }
     };
 
     vtk_collection() = default;
@@ -245,6 +249,12 @@ public:
 
     [[nodiscard]] const std::string& path() const noexcept { return path_; }
     [[nodiscard]] const std::vector<entry>& entries() const noexcept { return entries_; }
+
+    /// The listed entries (the path is the owner's), for checkpoints.
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(entries_);
+    }
 
     /// Adds (or, for a file already listed, moves) `file` at `timestep` and rewrites the .pvd.
     void add(double timestep, const std::string& file) {

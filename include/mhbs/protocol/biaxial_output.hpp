@@ -30,6 +30,7 @@
 #include <fmt/os.h>
 
 #include "mhbs/io/csv_log.hpp"
+#include "mhbs/core/archive.hpp"
 #include "mhbs/io/json_object.hpp"
 #include "mhbs/io/specimen_picture.hpp"  // mosaic_colours
 #include "mhbs/io/vtk.hpp"
@@ -58,16 +59,12 @@ public:
     using picture_writer = std::function<void(const specimen_snapshot&, const std::string& directory)>;
     using chart_writer = std::function<void(const biaxial_result&, const std::string& directory)>;
 
-    biaxial_output(std::string directory, const biaxial_settings& settings) : dir_(std::move(directory)), settings_(settings) {
+    /// resuming: the folder holds a run to be continued; history.csv and timing.csv are left as
+    /// they are until restore_state() (the checkpoint has been read and checked by then).
+    biaxial_output(std::string directory, const biaxial_settings& settings, bool resuming = false)
+        : dir_(std::move(directory)), settings_(settings) {
         std::filesystem::create_directories(dir_);
-        history_ = std::make_unique<io::csv_log>(
-            dir_ + "/history.csv",
-            std::vector<std::string>{"step", "time", "eps_a", "sigma_1", "sigma_3", "q", "eps_v", "bonds_intact",
-                                     "broken_tension", "broken_compression", "broken_shear_tension",
-                                     "broken_shear_compression", "breakage_rate", "unbalanced_ratio",
-                                     "kinetic_energy", "dt"});
-        timing_ = std::make_unique<io::csv_log>(dir_ + "/timing.csv",
-                                                std::vector<std::string>{"step", "eps_a", "wall_seconds"});
+        if (!resuming) open_logs();
         std::filesystem::create_directories(dir_ + "/vtk");
         states_pvd_ = io::vtk_collection(dir_ + "/vtk/states.pvd");
     }
@@ -97,10 +94,7 @@ public:
     biaxial_observer observer(biaxial_observer terminal = {}) {
         biaxial_observer o = terminal;
         o.sample = [this, terminal](const biaxial_sample& m, const biaxial_result& res) {
-            history_->row({double(m.step), m.time, m.eps_a, m.sigma_1, m.sigma_3, m.q, m.eps_v, double(m.bonds_intact),
-                           double(m.broken[0]), double(m.broken[1]), double(m.broken[2]), double(m.broken[3]),
-                           m.breakage_rate, m.unbalanced_ratio, m.kinetic_energy, m.dt});
-            timing_->row({double(m.step), m.eps_a, m.wall_seconds});
+            write_row(m);
             if (terminal.sample) terminal.sample(m, res);
         };
         o.snapshot = [this](const specimen_snapshot& s, const biaxial_result&) {
@@ -112,12 +106,36 @@ public:
             write_snapshot(s);
             if (s.state == 'O' && frame_strain_ > 0) write_frame(s);  // frame 0
         };
-        if (frame_strain_ > 0) {
-            o.frame_strain = frame_strain_;
-            o.frame = [this](const specimen_snapshot& s, const biaxial_result&) { write_frame(s); };
-        }
+        o.frame_strain = frame_strain_;
+        o.frame = [this](const specimen_snapshot& s, const biaxial_result&) { write_frame(s); };  // no-op without frames
+        o.save = [this] { return save_state(); };
+        o.restore = [this](std::string_view bytes, const biaxial_result& res) { restore_state(bytes, res); };
         return o;
     }
+
+    /// The folder's state for a checkpoint: frames, mosaic, the peak snapshot held until the end,
+    /// the ParaView indexes.
+    [[nodiscard]] std::string save_state() const {
+        archive_writer w;
+        w(frame_strain_)(frames_)(mosaic_)(peak_)(states_pvd_)(particles_pvd_)(contacts_pvd_)(bonds_pvd_);
+        return w.bytes();
+    }
+
+    /// Takes the state of save_state() back, and writes history.csv and timing.csv anew with the
+    /// rows of `res` (a killed run may have written rows past its checkpoint).
+    void restore_state(std::string_view bytes, const biaxial_result& res) {
+        archive_reader ar(bytes, "checkpoint (result folder state)");
+        double frame_strain = 0;
+        ar(frame_strain);
+        set_frame_strain(frame_strain);
+        ar(frames_)(mosaic_)(peak_)(states_pvd_)(particles_pvd_)(contacts_pvd_)(bonds_pvd_);
+        if (!ar.done()) ar.fail("bytes are left after the result folder's state");
+        open_logs();
+        for (const auto& m : res.history) write_row(m);
+    }
+
+    /// Disc colours of the deformation mosaic, assigned at O.
+    [[nodiscard]] const std::vector<std::uint32_t>& mosaic() const noexcept { return mosaic_; }
 
     /// Writes the next frame of the series (VTK and CSV) and rewrites the indexes.
     void write_frame(const specimen_snapshot& s) {
@@ -237,6 +255,24 @@ private:
     std::vector<double> frames_;  // eps_a of each frame written
     std::vector<std::uint32_t> mosaic_;
     io::vtk_collection states_pvd_, particles_pvd_, contacts_pvd_, bonds_pvd_;
+
+    void open_logs() {
+        history_ = std::make_unique<io::csv_log>(
+            dir_ + "/history.csv",
+            std::vector<std::string>{"step", "time", "eps_a", "sigma_1", "sigma_3", "q", "eps_v", "bonds_intact",
+                                     "broken_tension", "broken_compression", "broken_shear_tension",
+                                     "broken_shear_compression", "breakage_rate", "unbalanced_ratio",
+                                     "kinetic_energy", "dt"});
+        timing_ = std::make_unique<io::csv_log>(dir_ + "/timing.csv",
+                                                std::vector<std::string>{"step", "eps_a", "wall_seconds"});
+    }
+
+    void write_row(const biaxial_sample& m) {
+        history_->row({double(m.step), m.time, m.eps_a, m.sigma_1, m.sigma_3, m.q, m.eps_v, double(m.bonds_intact),
+                       double(m.broken[0]), double(m.broken[1]), double(m.broken[2]), double(m.broken[3]),
+                       m.breakage_rate, m.unbalanced_ratio, m.kinetic_energy, m.dt});
+        timing_->row({double(m.step), m.eps_a, m.wall_seconds});
+    }
 
     static void write_particles_csv(const std::string& path, const specimen_snapshot& s) {
         std::string text = "x,y,r,rotation\n";

@@ -98,13 +98,13 @@ inline void write_stress_strain_chart(const biaxial_result& res, const std::stri
 }
 
 /// Draws O, B and E (and the rest of the named states' particle files are written anyway).
+/// The mosaic is the folder's (assigned at O, kept in checkpoints), so a resumed run colours alike.
 inline void attach_pictures(biaxial_output& out, bool force_chains = true) {
-    auto mosaic = std::make_shared<std::vector<std::uint32_t>>();
     out.set_picture_states("OABCDE");
-    out.set_picture_writer([mosaic, force_chains](const specimen_snapshot& s, const std::string& dir) {
-        if (s.state == 'O') *mosaic = mosaic_at_start(s);
-        if (s.state == 'O' || s.state == 'B' || s.state == 'E') write_specimen_picture(s, *mosaic, dir);
-        if (force_chains && (s.state == 'B' || s.state == 'E')) write_specimen_picture(s, *mosaic, dir, true);
+    out.set_picture_writer([&out, force_chains](const specimen_snapshot& s, const std::string& dir) {
+        const auto& mosaic = out.mosaic();
+        if (s.state == 'O' || s.state == 'B' || s.state == 'E') write_specimen_picture(s, mosaic, dir);
+        if (force_chains && (s.state == 'B' || s.state == 'E')) write_specimen_picture(s, mosaic, dir, true);
     });
     out.set_chart_writer([](const biaxial_result& res, const std::string& dir) { write_stress_strain_chart(res, dir); });
 }

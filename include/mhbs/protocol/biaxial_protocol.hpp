@@ -25,6 +25,7 @@
 
 #include "mhbs/boundary/concepts.hpp"
 #include "mhbs/boundary/damped_servo.hpp"
+#include "mhbs/core/archive.hpp"
 #include "mhbs/core/packing.hpp"
 #include "mhbs/core/warning.hpp"
 #include "mhbs/hydrate/properties.hpp"
@@ -32,6 +33,7 @@
 #include "mhbs/io/packing_file.hpp"
 #include "mhbs/protocol/biaxial_result.hpp"
 #include "mhbs/protocol/biaxial_settings.hpp"
+#include "mhbs/protocol/checkpoint.hpp"
 #include "mhbs/protocol/consolidation.hpp"
 #include "mhbs/protocol/initial_yield.hpp"
 #include "mhbs/protocol/specimen_snapshot.hpp"
@@ -70,24 +72,30 @@ public:
 
     [[nodiscard]] const biaxial_settings& settings() const noexcept { return s_; }
 
-    biaxial_result run(const biaxial_observer& obs = {}) {
+    /// The scene type's name, as checkpoints record it.
+    [[nodiscard]] static std::string scene_name() {
+        return fmt::format("{}<{}>", membranes ? "mh_biaxial" : "mh_biaxial_rigid",
+                           std::is_same_v<typename Simulation::scalar, float> ? "float" : "double");
+    }
+
+    /// Runs the whole test; with `ck.directory` set, writes checkpoints on the way (checkpoint.hpp).
+    biaxial_result run(const biaxial_observer& obs = {}, const checkpoint_settings& ck = {}) {
+        ck.validate();
         const double t_start = detail::clock_seconds();
-        biaxial_result res;
-        res.hydrate = hydrate_;
-        auto log = [&](const std::string& stage, const std::string& msg) {
-            if (obs.log) obs.log(stage, msg);
-        };
+        run_state st;
+        st.res.hydrate = hydrate_;
+        auto log = logger(obs);
 
         // (1) specimen
-        packing discs;
+        auto& res = st.res;
         if (!s_.packing_file.empty()) {
-            discs = io::read_packing(s_.packing_file);
-            log("specimen", fmt::format("read {} discs from {}", discs.size(), s_.packing_file));
+            st.discs = io::read_packing(s_.packing_file);
+            log("specimen", fmt::format("read {} discs from {}", st.discs.size(), s_.packing_file));
         } else {
             const auto g = specimen::generate_specimen(s_.specimen, [&](int layer, int layers, std::int64_t steps) {
                 log("specimen", fmt::format("layer {}/{} compacted ({} steps)", layer, layers, steps));
             });
-            discs = g.discs;
+            st.discs = g.discs;
             res.layer_void_ratios = g.layer_void_ratios;
             res.generation_void_ratio = g.void_ratio;
             res.generation_steps = g.steps;
@@ -95,21 +103,122 @@ public:
             for (double e : g.layer_void_ratios) layers += fmt::format(" {:.4f}", e);
             log("specimen", fmt::format("{} discs, void ratio {:.4f}, layer void ratios{}, largest overlap {:.2f} % "
                                         "of the mean radius",
-                                        discs.size(), g.void_ratio, layers, 100 * g.max_overlap));
+                                        st.discs.size(), g.void_ratio, layers, 100 * g.max_overlap));
         }
+        const auto& discs = st.discs;
         res.particles = discs.size();
-        double r_min = 1e9, solid = 0;
+        st.r_min = 1e9;
         std::vector<double> diameters;
         for (std::size_t k = 0; k < discs.size(); ++k) {
-            r_min = std::min(r_min, discs.r[k]);
-            solid += std::numbers::pi * discs.r[k] * discs.r[k];
+            st.r_min = std::min(st.r_min, discs.r[k]);
+            st.solid += std::numbers::pi * discs.r[k] * discs.r[k];
             diameters.push_back(2 * discs.r[k]);
         }
         std::nth_element(diameters.begin(), diameters.begin() + std::ptrdiff_t(diameters.size() / 2), diameters.end());
-        const double d50 = diameters[diameters.size() / 2];
-        d50_ = d50;
+        st.d50 = diameters[diameters.size() / 2];
 
         // (2) membranes (or servo-controlled rigid walls) replace the side walls
+        biaxial_simulation sim = make_simulation(st);
+        log("boundary", fmt::format("{}, dt = {:.4g} s ({})", sim.boundary().describe(), sim.dt(),
+                                    sim.critical().describe()));
+        return proceed(sim, st, obs, ck, t_start);
+    }
+
+    /// The settings a checkpoint's run was started with (its first field).
+    [[nodiscard]] static biaxial_settings settings_of(const checkpoint_file& f) {
+        archive_reader ar(f.body, fmt::format("checkpoint '{}'", f.path));
+        biaxial_settings s;
+        ar(s);
+        return s;
+    }
+
+    /// Continues the run saved in `f` (read_checkpoint, newest_valid_checkpoint) to its end, bit for
+    /// bit as if it had never stopped. This test's settings must be those of the checkpoint (the
+    /// thread count may differ); `ck.directory` says where the next checkpoints go, the intervals
+    /// are the checkpoint's. The observer's restore() gets its saved state and the rows so far.
+    biaxial_result resume(const checkpoint_file& f, const biaxial_observer& obs, checkpoint_settings ck) {
+        const double t_start = detail::clock_seconds();
+        const std::string what = fmt::format("checkpoint '{}'", f.path);
+        if (f.scene != scene_name())
+            throw invalid_parameter(what, fmt::format("is of scene type '{}', this test is '{}'", f.scene, scene_name()));
+        archive_reader ar(f.body, what);
+        biaxial_settings saved;
+        ar(saved);
+        if (comparable(saved) != comparable(s_))
+            throw invalid_parameter(what, "holds a run with other settings than this test's (only the thread count may differ)");
+        checkpoint_settings saved_ck;
+        ar(saved_ck);
+        saved_ck.directory = ck.directory;
+        ck = saved_ck;
+        run_state st;
+        ar(st);
+        st.res.hydrate = hydrate_;
+        if (st.discs.size() != st.res.particles || st.discs.size() == 0)
+            ar.fail(fmt::format("its specimen has {} discs, its result {}", st.discs.size(), st.res.particles));
+        biaxial_simulation sim = make_simulation(st);
+        ar(sim);
+        if (sim.particles().size() != st.discs.size()) ar.fail("its simulation holds another number of discs");
+        std::string observer_state;
+        ar(observer_state);
+        if (!ar.done()) ar.fail("bytes are left after its last field");
+        if (obs.restore) obs.restore(observer_state, st.res);
+        logger(obs)("resume", fmt::format("continuing at step {} ({}, axial strain {:.4g} %)", sim.step_count(),
+                                         st.phase == run_phase::shearing ? "shear" : "consolidation",
+                                         st.phase == run_phase::shearing && !st.res.history.empty()
+                                             ? 100 * st.res.history.back().eps_a
+                                             : 0.0));
+        return proceed(sim, st, obs, ck, t_start);
+    }
+
+private:
+    enum class run_phase : std::uint8_t { start, consolidating, shearing };
+
+    /// Where the shear stage stands: what its loop carries from one history row to the next.
+    struct shear_progress {
+        bool started = false;
+        std::int64_t step0 = 0;
+        double v_target = 0, ramp_time = 0, t_shear = 0;
+        std::size_t next_fixed = 0;
+        double next_sample = 0, next_frame = 0, next_checkpoint = 0;
+        double frame_strain = 0;  // the observer's, fixed at the start of shear
+        initial_yield yield{};
+        template <class Ar>
+        void serialize(Ar& ar) {
+            ar(started)(step0)(v_target)(ramp_time)(t_shear)(next_fixed)(next_sample)(next_frame)(next_checkpoint)(frame_strain)(yield);
+        }
+    };
+
+    /// Everything of a run but the simulation: its specimen, phase, result so far and loop state.
+    struct run_state {
+        run_phase phase = run_phase::start;
+        packing discs;  // the specimen the simulation was built on
+        double d50 = 0, solid = 0, r_min = 0, h0 = 0, a0 = 0;
+        biaxial_result res;
+        consolidation_progress consolidation;
+        shear_progress shear;
+        std::uint64_t checkpoints = 0;
+        template <class Ar>
+        void serialize(Ar& ar) {
+            ar(phase)(discs)(d50)(solid)(r_min)(h0)(a0)(res)(consolidation)(shear)(checkpoints);
+        }
+    };
+
+    static auto logger(const biaxial_observer& obs) {
+        return [&obs](const std::string& stage, const std::string& msg) {
+            if (obs.log) obs.log(stage, msg);
+        };
+    }
+
+    /// The settings as a checkpoint compares them: all but the thread counts.
+    static std::string comparable(biaxial_settings s) {
+        s.threads = 0;
+        s.specimen.threads = 0;
+        archive_writer w;
+        w(s);
+        return w.bytes();
+    }
+
+    biaxial_simulation make_simulation(const run_state& st) const {
         typename biaxial_simulation::settings ss;
         ss.contact.particle = s_.particle;
         ss.contact.rolling.beta = s_.rolling_beta;
@@ -117,35 +226,56 @@ public:
         ss.density = s_.specimen.density;
         ss.time_step = s_.time_step;
         ss.threads = s_.threads;
-        biaxial_simulation sim(ss, make_boundary(discs, r_min), discs);
-        log("boundary", fmt::format("{}, dt = {:.4g} s ({})", sim.boundary().describe(), sim.dt(),
-                                    sim.critical().describe()));
+        return biaxial_simulation(ss, make_boundary(st.discs, st.r_min), st.discs);
+    }
 
+    void save_checkpoint(biaxial_simulation& sim, run_state& st, const biaxial_observer& obs,
+                         const checkpoint_settings& ck) const {
+        ++st.checkpoints;
+        archive_writer w;
+        w(s_)(ck)(st)(sim)(obs.save ? obs.save() : std::string());
+        const auto path = write_checkpoint(ck.directory, st.checkpoints, scene_name(), w.bytes(), ck.keep);
+        logger(obs)("checkpoint", fmt::format("{} at step {}", path, sim.step_count()));
+    }
+
+    /// Stages (3) to (5) from wherever `st` stands.
+    biaxial_result proceed(biaxial_simulation& sim, run_state& st, const biaxial_observer& obs,
+                           const checkpoint_settings& ck, double t_start) {
+        auto log = logger(obs);
+        auto& res = st.res;
+        const bool writes = !ck.directory.empty();
+        auto checkpoint = [&] { save_checkpoint(sim, st, obs, ck); };
         // (3) consolidation and (4) bonds, in the order the settings name
         const bool bond_first = s_.bonds && s_.order == bond_order::bond_then_consolidate;
-        if (bond_first) form_bonds(sim, res, solid, log);
-        consolidate(sim, s_, d50_, res, obs, log);
-        const double h0 = sim.boundary().height();
-        const double a0 = sim.boundary().specimen_area();
-        res.void_ratio = a0 / solid - 1.0;
-        if (s_.bonds && !bond_first) form_bonds(sim, res, solid, log);
-        if (bond_first)
-            log("bonds", fmt::format("{} of {} bonds broke during consolidation", sim.bonds().broken_total(),
-                                     res.bonds_initial));
-
-        // (5) shear
-        const double rho = s_.specimen.density * s_.time_step.density_scaling;
-        res.inertial_number = s_.strain_rate * d50 * std::sqrt(rho / s_.confining);
-        const double m50 = rho * std::numbers::pi * d50 * d50 / 4;
-        res.inertial_number_source = s_.strain_rate * std::sqrt(m50 / s_.confining);
-        log("shear", fmt::format("strain rate {:.4g} 1/s (platen {:.3g} m/s), inertial number {:.3g}{}, to {:.1f} % axial "
-                                 "strain",
-                                 s_.strain_rate, s_.strain_rate * h0, res.inertial_number,
-                                 res.inertial_number < 1e-3 ? "" : " (>= 1e-3: not quasi-static)",
-                                 100 * s_.max_strain));
+        if (st.phase == run_phase::start) {
+            if (bond_first) form_bonds(sim, res, st.solid, log);
+            st.phase = run_phase::consolidating;
+        }
+        if (st.phase == run_phase::consolidating) {
+            consolidate(sim, s_, st.d50, res, obs, log, st.consolidation, writes ? ck.every_steps : 0, checkpoint);
+            st.h0 = sim.boundary().height();
+            st.a0 = sim.boundary().specimen_area();
+            res.void_ratio = st.a0 / st.solid - 1.0;
+            if (s_.bonds && !bond_first) form_bonds(sim, res, st.solid, log);
+            if (bond_first)
+                log("bonds", fmt::format("{} of {} bonds broke during consolidation", sim.bonds().broken_total(),
+                                         res.bonds_initial));
+            // (5) shear
+            const double d50 = st.d50;
+            const double rho = s_.specimen.density * s_.time_step.density_scaling;
+            res.inertial_number = s_.strain_rate * d50 * std::sqrt(rho / s_.confining);
+            const double m50 = rho * std::numbers::pi * d50 * d50 / 4;
+            res.inertial_number_source = s_.strain_rate * std::sqrt(m50 / s_.confining);
+            log("shear", fmt::format("strain rate {:.4g} 1/s (platen {:.3g} m/s), inertial number {:.3g}{}, to {:.1f} % "
+                                     "axial strain",
+                                     s_.strain_rate, s_.strain_rate * st.h0, res.inertial_number,
+                                     res.inertial_number < 1e-3 ? "" : " (>= 1e-3: not quasi-static)",
+                                     100 * s_.max_strain));
+            st.phase = run_phase::shearing;
+        }
         // I < 1e-3 is necessary, not sufficient, for bonded specimens: their peak depends on the
         // platen speed well below it (the halving check of docs/calibration.md decides).
-        shear(sim, res, obs, h0, a0, t_start);
+        shear(sim, st, obs, writes ? ck.every_strain : 0.0, checkpoint, t_start);
         res.peak_in_ramp = res.peak_q > 0 && res.eps_a_at_peak <= s_.ramp_strain;
         if (res.peak_in_ramp) {
             const auto message = fmt::format(
@@ -161,7 +291,6 @@ public:
         return res;
     }
 
-private:
     template <class Log>
     void form_bonds(biaxial_simulation& sim, biaxial_result& res, double solid, Log& log) const {
         res.bonds_initial = std::int64_t(sim.form_bonds());
@@ -201,7 +330,6 @@ private:
     biaxial_settings s_;
     mh_properties hydrate_{};
     contact::hydrate_bond::parameters bond_{};
-    double d50_ = 7.5e-3;
 
     static double platen_stress(const biaxial_simulation& sim, bool top) { return protocol::platen_stress(sim, top); }
 
@@ -239,46 +367,61 @@ private:
         return m;
     }
 
-    void shear(biaxial_simulation& sim, biaxial_result& res, const biaxial_observer& obs, double h0, double a0,
-               double t_start) {
+    /// The shear stage from wherever st.shear stands; a checkpoint each time the axial strain grows
+    /// by `checkpoint_strain` (0: none), taken at the top of the loop, between two steps.
+    template <class Checkpoint>
+    void shear(biaxial_simulation& sim, run_state& st, const biaxial_observer& obs, double checkpoint_strain,
+               Checkpoint&& checkpoint, double t_start) {
+        auto& res = st.res;
+        auto& sh = st.shear;
+        const double h0 = st.h0, a0 = st.a0;
         const double t0 = detail::clock_seconds();
-        const std::int64_t step0 = sim.step_count();
-        // The platen speeds up linearly over the first ramp_strain of the test: a sudden start sends a
-        // stress wave through the stiff bonded specimen that breaks bonds no quasi-static test would.
-        const double v_target = -s_.strain_rate * h0;
-        const double ramp_time = 2.0 * s_.ramp_strain / s_.strain_rate;
-        const double t_shear = sim.time();
-        biaxial_sample start = measure(sim, h0, a0);
-        start.wall_seconds = t0 - t_start;
-        res.history.push_back(start);
-        res.states.push_back({'O', 0.0, start.q});
-        if (obs.sample) obs.sample(start, res);
+        if (!sh.started) {
+            sh.started = true;
+            sh.step0 = sim.step_count();
+            // The platen speeds up linearly over the first ramp_strain of the test: a sudden start sends
+            // a stress wave through the stiff bonded specimen that breaks bonds no quasi-static test would.
+            sh.v_target = -s_.strain_rate * h0;
+            sh.ramp_time = 2.0 * s_.ramp_strain / s_.strain_rate;
+            sh.t_shear = sim.time();
+            biaxial_sample start = measure(sim, h0, a0);
+            start.wall_seconds = t0 - t_start;
+            res.history.push_back(start);
+            res.states.push_back({'O', 0.0, start.q});
+            if (obs.sample) obs.sample(start, res);
+            sh.next_sample = s_.sample_strain;
+            sh.frame_strain = obs.frame_strain;
+            sh.next_frame = obs.frame_strain;
+            sh.yield = initial_yield(std::max(5 * s_.sample_strain, s_.ramp_strain));
+            sh.next_checkpoint = checkpoint_strain;
+        }
+        const std::int64_t piece_step0 = sim.step_count();  // the rate of this piece of the run
 
         const std::array<std::pair<char, double>, 3> fixed{{{'C', 0.02}, {'D', 0.06}, {'E', 0.10}}};
-        std::size_t next_fixed = 0;
-        double next_sample = s_.sample_strain;
-        double next_frame = obs.frame_strain;
-        initial_yield yield(std::max(5 * s_.sample_strain, s_.ramp_strain));
         double last_report = t0;
         while (true) {
             const double eps = (h0 - sim.boundary().height()) / h0;
             if (eps >= s_.max_strain) break;
+            if (checkpoint_strain > 0 && eps >= sh.next_checkpoint) {
+                while (sh.next_checkpoint <= eps) sh.next_checkpoint += checkpoint_strain;
+                checkpoint();
+            }
             sim.set_bond_tag(eps);
-            sim.boundary().set_top_velocity(v_target * std::min(1.0, (sim.time() - t_shear) / ramp_time));
+            sim.boundary().set_top_velocity(sh.v_target * std::min(1.0, (sim.time() - sh.t_shear) / sh.ramp_time));
             sim.step();
             // O is drawn after the first step of shear (the platen has barely moved): forming bonds
             // rebuilt the contact list, whose force columns are filled again only by a step.
-            if (sim.step_count() == step0 + 1) snapshot('O', sim, res, obs);
+            if (sim.step_count() == sh.step0 + 1) snapshot('O', sim, res, obs);
             const double eps_now = (h0 - sim.boundary().height()) / h0;
-            while (next_fixed < fixed.size() && eps_now >= fixed[next_fixed].second &&
-                   fixed[next_fixed].second <= s_.max_strain + 1e-12) {
+            while (sh.next_fixed < fixed.size() && eps_now >= fixed[sh.next_fixed].second &&
+                   fixed[sh.next_fixed].second <= s_.max_strain + 1e-12) {
                 const biaxial_sample m = measure(sim, h0, a0);
-                res.states.push_back({fixed[next_fixed].first, m.eps_a, m.q});
-                snapshot(fixed[next_fixed].first, sim, res, obs);
-                ++next_fixed;
+                res.states.push_back({fixed[sh.next_fixed].first, m.eps_a, m.q});
+                snapshot(fixed[sh.next_fixed].first, sim, res, obs);
+                ++sh.next_fixed;
             }
-            if (eps_now + 1e-12 < next_sample) continue;
-            next_sample += s_.sample_strain;
+            if (eps_now + 1e-12 < sh.next_sample) continue;
+            sh.next_sample += s_.sample_strain;
             biaxial_sample m = measure(sim, h0, a0);
             const auto& prev = res.history.back();
             const double broken_now = double(m.broken[0] + m.broken[1] + m.broken[2] + m.broken[3]);
@@ -287,11 +430,11 @@ private:
             m.wall_seconds = detail::clock_seconds() - t_start;
             res.history.push_back(m);
             if (obs.sample) obs.sample(m, res);
-            if (obs.frame && obs.frame_strain > 0 && m.eps_a + 1e-12 >= next_frame) {
-                while (next_frame <= m.eps_a + 1e-12) next_frame += obs.frame_strain;
+            if (obs.frame && sh.frame_strain > 0 && m.eps_a + 1e-12 >= sh.next_frame) {
+                while (sh.next_frame <= m.eps_a + 1e-12) sh.next_frame += sh.frame_strain;
                 obs.frame(take_snapshot('F', sim, m.eps_a), res);
             }
-            if (yield.add(m.eps_a, m.q)) {
+            if (sh.yield.add(m.eps_a, m.q)) {
                 res.states.push_back({'A', m.eps_a, m.q});
                 snapshot('A', sim, res, obs);
             }
@@ -304,7 +447,7 @@ private:
             if (obs.progress && now - last_report > 1.0) {
                 last_report = now;
                 const double fraction = m.eps_a / s_.max_strain;
-                const double rate = double(sim.step_count() - step0) / std::max(now - t0, 1e-9);
+                const double rate = double(sim.step_count() - piece_step0) / std::max(now - t0, 1e-9);
                 const double left = fraction > 0 ? (now - t0) * (1 - fraction) / fraction : -1.0;
                 obs.progress("shear", fraction, m, rate, left);
             }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mhbs/hydrate/properties.hpp"
@@ -54,6 +55,16 @@ struct biaxial_result {
     mh_properties hydrate{};
     double bond_stiffness_min = 0, bond_stiffness_max = 0;
     bool peak_in_ramp = false;  // the peak came while the platen was still speeding up
+
+    /// Everything but `hydrate` (recomputed from the settings), for checkpoints.
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(history)(states)(peak_q)(eps_a_at_peak)(residual_q)(bonds_initial)(saturation)(void_ratio);
+        ar(layer_void_ratios)(generation_void_ratio)(particles)(dt)(dt_crit)(steps)(consolidation_steps);
+        ar(generation_steps)(wall_seconds)(inertial_number)(inertial_number_source)(consolidation_error);
+        ar(consolidation_error_top)(consolidation_error_bottom)(consolidation_unbalanced)(bond_stiffness_min);
+        ar(bond_stiffness_max)(peak_in_ramp);
+    }
 };
 
 /// What the runner tells an observer. Every member is optional.
@@ -68,6 +79,9 @@ struct biaxial_observer {
     /// snapshot (state 'F'). Checked once per history row, so frames off cost nothing per step.
     double frame_strain = 0;
     std::function<void(const specimen_snapshot&, const biaxial_result&)> frame;
+    /// Checkpoints: the observer's own state as bytes, stored with the run's, and its restoring.
+    std::function<std::string()> save;
+    std::function<void(std::string_view, const biaxial_result&)> restore;
 };
 
 }  // namespace mhbs::protocol

@@ -67,6 +67,15 @@ struct biaxial_settings {
 
     int threads = 0;
 
+    /// Every field, for checkpoints (the options a resumed run continues with).
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(specimen)(packing_file)(confining)(temperature)(water_pressure)(rho_star)(phase)(bonds)(sides);
+        ar(strain_rate)(max_strain)(sample_strain)(ramp_strain)(time_step)(particle)(rolling_beta)(l_cr)(beta_b);
+        ar(l_min)(mu_b)(post_failure)(thickness)(order)(membrane_spring)(consolidation_tolerance);
+        ar(unbalanced_tolerance)(consolidation_rate)(consolidation_max_steps)(platen_damping)(threads);
+    }
+
     void validate() const {
         if (packing_file.empty()) specimen.validate();
         require_in_open_closed("confining", confining, 0.0, 100.0e6, " Pa");

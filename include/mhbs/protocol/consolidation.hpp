@@ -32,17 +32,30 @@ template <class Simulation>
     return (top ? b.top_load() : b.bottom_load()) / b.platen_width(top);
 }
 
-/// Consolidates `sim` to s.confining; writes the consolidation_* fields of res. d50: median
-/// diameter, which sets the platen servo's mass.
-template <class Simulation, class Log>
+/// Where a consolidation stands: its step and the errors of its last check.
+struct consolidation_progress {
+    std::int64_t k = 0;
+    double err_top = 1, err_bottom = 1, err_mean = 1, unbalanced = 1;
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(k)(err_top)(err_bottom)(err_mean)(unbalanced);
+    }
+};
+
+/// Consolidates `sim` to s.confining from wherever `p` stands; writes the consolidation_* fields of
+/// res. d50: median diameter, which sets the platen servo's mass. With every_steps > 0, calls
+/// checkpoint() at the top of every every_steps-th step (not at the step it started from).
+template <class Simulation, class Log, class Checkpoint>
 void consolidate(Simulation& sim, const biaxial_settings& s, double d50, biaxial_result& res,
-                 const biaxial_observer& obs, Log& log) {
+                 const biaxial_observer& obs, Log& log, consolidation_progress& p, std::int64_t every_steps,
+                 Checkpoint&& checkpoint) {
     const double target = s.confining;
     const double rate = s.consolidation_rate > 0 ? s.consolidation_rate : 2.0 * s.strain_rate;
     const double t0 = detail::clock_seconds();
-    double err_top = 1, err_bottom = 1, err_mean = 1, unbalanced = 1;
-    std::int64_t k = 0;
+    auto& [k, err_top, err_bottom, err_mean, unbalanced] = p;
+    const std::int64_t k0 = k;
     for (; k < s.consolidation_max_steps; ++k) {
+        if (every_steps > 0 && k > k0 && k % every_steps == 0) checkpoint();
         // The top platen is a damped servo (boundary/damped_servo.hpp) driven by the load it
         // carries against the target force. Its mass is four times the smallest that keeps its own
         // contacts (about one per d50 of width, 3e10 N/m each) stable at this dt.
@@ -67,7 +80,7 @@ void consolidate(Simulation& sim, const biaxial_settings& s, double d50, biaxial
                 now.unbalanced_ratio = unbalanced;
                 const double elapsed = detail::clock_seconds() - t0;
                 obs.progress("consolidation", std::min(1.0, s.consolidation_tolerance / std::max(err_mean, 1e-12)), now,
-                             double(k + 1) / std::max(elapsed, 1e-9), -1.0);
+                             double(k + 1 - k0) / std::max(elapsed, 1e-9), -1.0);
             }
             err_mean = std::abs(0.5 * (platen_stress(sim, true) + platen_stress(sim, false)) - target) / target;
             // Each platen, not only their mean: the servo drives the mean, and a 6,000-disc

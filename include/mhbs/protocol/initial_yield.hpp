@@ -12,7 +12,7 @@ class initial_yield {
 public:
     /// early_strain: the interval that sets the initial modulus (the biaxial protocol uses
     /// max(5 history rows, the platen's start ramp)).
-    explicit initial_yield(double early_strain, double fraction = 0.7) noexcept
+    explicit initial_yield(double early_strain = 0, double fraction = 0.7) noexcept
         : early_(early_strain), fraction_(fraction) {}
 
     /// Feeds one history row; true exactly once, at the row of initial yield.
@@ -26,6 +26,11 @@ public:
     }
 
     [[nodiscard]] bool found() const noexcept { return found_; }
+
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(early_)(fraction_)(initial_modulus_)(found_);
+    }
     [[nodiscard]] double initial_modulus() const noexcept { return initial_modulus_; }
 
 private:

@@ -6,6 +6,7 @@
 #include "mhbs/protocol/biaxial_protocol.hpp"
 #include "mhbs/protocol/biaxial_result.hpp"
 #include "mhbs/protocol/biaxial_settings.hpp"
+#include "mhbs/protocol/checkpoint.hpp"
 #include "mhbs/protocol/consolidation.hpp"
 #include "mhbs/protocol/initial_yield.hpp"
 #include "mhbs/protocol/rate_check.hpp"

@@ -29,6 +29,12 @@ struct specimen_snapshot {
     std::vector<std::array<std::uint32_t, 2>> bond_pairs;
     std::vector<std::uint8_t> bond_modes;
 
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(state)(eps_a)(x)(y)(r)(rotation)(left_chain)(right_chain)(bottom)(top)(broken_bonds)(bonds_intact);
+        ar(vx)(vy)(w)(contact_pairs)(contact_forces)(bond_pairs)(bond_modes);
+    }
+
     /// x_i, y_i, x_j, y_j, fn of the contacts with a normal force (compression > 0), for force chains.
     [[nodiscard]] std::vector<std::array<double, 5>> normal_force_lines() const {
         std::vector<std::array<double, 5>> lines;

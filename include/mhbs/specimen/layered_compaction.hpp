@@ -48,6 +48,12 @@ struct generation_settings {
     std::uint64_t seed = 1;
     int threads = 0;
 
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(width)(height)(void_ratio)(psd)(layers)(under_compaction)(tuning_passes)(friction)(density);
+        ar(density_scaling)(compaction_steps)(max_lid_speed)(relax_steps)(seed)(threads);
+    }
+
     /// Width and height (aspect 1:2) for about n discs at the distribution and void ratio.
     static generation_settings for_particles(std::size_t n, double void_ratio = 0.27,
                                              size_distribution psd = size_distribution::uniform()) {

@@ -35,6 +35,11 @@ public:
         }
     }
 
+    template <class Ar>
+    void serialize(Ar& ar) {
+        ar(points_);
+    }
+
     [[nodiscard]] double d_min() const noexcept { return points_.front().first; }
     [[nodiscard]] double d_max() const noexcept { return points_.back().first; }
 
