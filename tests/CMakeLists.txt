@@ -8,13 +8,17 @@ target_link_libraries(mhbs_catch_main PUBLIC Catch2::Catch2)
 # One test executable per folder under tests/ (tests/<area>/*.cpp -> test_<area>).
 file(GLOB mhbs_test_areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area IN LISTS mhbs_test_areas)
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "consumer" AND NOT area STREQUAL "compile_fail" AND NOT area STREQUAL "scripts")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "consumer" AND NOT area STREQUAL "compile_fail" AND NOT area STREQUAL "scripts" AND NOT area STREQUAL "fuzz")
     file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     if(area_sources)
       add_executable(test_${area} ${area_sources} $<TARGET_OBJECTS:mhbs_catch_main>)
       target_link_libraries(test_${area} PRIVATE mhbs::mhbs mhbs_own_flags Catch2::Catch2)
       target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
       target_compile_definitions(test_${area} PRIVATE MHBS_PROJECT_VERSION="${PROJECT_VERSION}")
+      # The golden hashes hold for the project's own Release flags only (tests/protocol/golden_test.cpp).
+      if(CMAKE_BUILD_TYPE STREQUAL "Release" AND MHBS_NATIVE AND NOT CMAKE_CXX_FLAGS)
+        target_compile_definitions(test_${area} PRIVATE MHBS_RELEASE_FLAGS=1)
+      endif()
       # One OpenMP thread per test process: ctest runs tests side by side, and oversubscribed
       # OpenMP teams spin. Tests of thread counts set them explicitly.
       catch_discover_tests(test_${area} TEST_PREFIX "${area}: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
@@ -32,6 +36,7 @@ if(TARGET biaxial)
 endif()
 
 add_subdirectory(compile_fail)
+add_subdirectory(fuzz)
 add_subdirectory(consumer)
 
 # The include layering of include/mhbs/ (docs/architecture.md): the real tree holds it, and a

@@ -2,6 +2,7 @@
 // a help line. Unknown options and bad numbers are errors that name the option (exit code 2).
 #pragma once
 
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <string>
@@ -81,7 +82,9 @@ public:
 
     [[nodiscard]] long long integer(const std::string& name, long long fallback) const {
         const double v = number(name, double(fallback));
-        if (v != double((long long)v)) throw usage_error(fmt::format("--{} expects a whole number, got '{}'", name, text(name, "")));
+        // The range check first: casting a double beyond long long is undefined (found by fuzzing).
+        if (!(v >= -9.0e18 && v <= 9.0e18) || v != std::trunc(v))
+            throw usage_error(fmt::format("--{} expects a whole number, got '{}'", name, text(name, "")));
         return (long long)v;
     }
 

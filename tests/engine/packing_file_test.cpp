@@ -2,6 +2,7 @@
 // a malformed file is refused with the file name and the line.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -47,12 +48,15 @@ TEST_CASE("packing file round trip is exact", "[engine][io]") {
     auto p = engine_test::random_packing(500, 3e-3, 4.45e-3, 123);
     std::mt19937_64 rng(3);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    p.add(1.0 / 3.0, -2.0 / 7.0, 1e-300);
-    p.add(-1.2345678901234567e200, 9.87654321e-200, 0.1);
-    p.box_x0 = -u(rng) * 1e-3;
+    // The reader refuses an inverted box and discs outside it or overlapping, so the extreme values
+    // sit in a valid scene: a box edge at -0.0 and 3.0000000000000004, a centre at 9.87654321e-200,
+    // a radius of 1e-300, all above the packing.
+    p.box_x0 = -std::abs(u(rng)) * 1e-3;
     p.box_y0 = -0.0;
-    p.box_x1 += u(rng);
+    p.box_x1 += std::abs(u(rng));
     p.box_y1 = 3.0000000000000004;
+    p.add(p.box_x1 / 3.0, 1.0 + 2.0 / 7.0, 0.1);
+    p.add(9.87654321e-200, 2.5, 1e-300);
     const auto path = temp_path("round_trip.txt");
     mhbs::io::write_packing(path, p);
     const auto q = mhbs::io::read_packing(path);
@@ -87,5 +91,22 @@ TEST_CASE("malformed packing files name the file and the line", "[engine][io]") 
     write_text(path, "0.1 0.1 0.01\n");
     check_malformed(path, path);
     check_malformed(temp_path("does_not_exist.txt"), "does_not_exist.txt");
+    // Values no specimen can have: a negative or zero radius, a non-finite number (strtod reads
+    // "inf" and "nan"), an empty or inverted box, a negative or huge disc count.
+    write_text(path, "# mhbs packing 1\nbox 0 0 1 1\ndiscs 1\n0.1 0.1 -0.01\n");
+    check_malformed(path, path + ":4: a disc needs");
+    write_text(path, "# mhbs packing 1\nbox 0 0 1 1\ndiscs 1\n0.1 0.1 0\n");
+    check_malformed(path, path + ":4: a disc needs");
+    write_text(path, "# mhbs packing 1\nbox 0 0 1 1\ndiscs 1\n1e400 0.1 0.01\n");
+    check_malformed(path, path + ":4");
+    write_text(path, "# mhbs packing 1\nbox 0 0 0 1\ndiscs 1\n0.1 0.1 0.01\n");
+    check_malformed(path, path + ":2: the box");
+    write_text(path, "# mhbs packing 1\nbox 0 0 1 1\ndiscs -5\n0.1 0.1 0.01\n");
+    check_malformed(path, path + ":3: the disc count -5");
+    write_text(path, "# mhbs packing 1\nbox 0 0 1 1\ndiscs 99999999999\n");
+    check_malformed(path, path + ":3: the disc count 99999999999");
+    // Two discs in one place: refused by the reader, before a run would write anything.
+    write_text(path, "# mhbs packing 1\nbox 0 0 1 1\ndiscs 3\n0.5 0.5 0.01\n0.2 0.2 0.01\n0.5 0.5 0.01\n");
+    check_malformed(path, "discs 0 and 2 overlap by more than the smaller radius");
     std::filesystem::remove(path);
 }

@@ -3,8 +3,9 @@
 //
 // The hashes hold for the project's own build flags (CMakeLists.txt: -O3 -march=native
 // -fno-math-errno -fno-trapping-math, GCC's default -ffp-contract=fast for gnu++20) on an x86-64
-// with FMA, as on the development and CI machines. Another ISA rounds differently: the test then
-// says so and checks only that 1, 2 and 4 threads agree. When the physics changes on purpose, the
+// with FMA, as on the development and CI machines. Another ISA or other flags (the sanitizer and
+// Debug builds) round differently: the test then says so and checks only that 1, 2 and 4 threads
+// agree. When the physics changes on purpose, the
 // hash is updated in the same commit, with the reason in its message.
 #include <catch2/catch.hpp>
 
@@ -33,7 +34,7 @@ struct fnv {
     }
 };
 
-#if defined(__x86_64__) && defined(__FMA__)
+#if defined(MHBS_RELEASE_FLAGS) && defined(__x86_64__) && defined(__FMA__)
 constexpr bool golden_build = true;
 #else
 constexpr bool golden_build = false;
@@ -103,7 +104,7 @@ TEST_CASE("golden: a seeded bonded biaxial run has its recorded hash with 1, 2 a
     CHECK(biaxial_run_hash(2) == one);
     CHECK(biaxial_run_hash(4) == one);
     if (golden_build) CHECK(one == 0xed0060bc3afef025ull);
-    else WARN("not an x86-64 FMA build: the recorded hash does not apply; only the thread counts are compared");
+    else WARN("not the project's Release flags on x86-64 with FMA: the recorded hash does not apply; only the thread counts are compared");
 }
 
 TEST_CASE("golden: a bonded scene with every loop threaded has its recorded hash with 1, 2 and 4 threads",
@@ -115,5 +116,5 @@ TEST_CASE("golden: a bonded scene with every loop threaded has its recorded hash
     CHECK(bonded_scene_hash(2) == one);
     CHECK(bonded_scene_hash(4) == one);
     if (golden_build) CHECK(one == 0xb1f1393b30c3d1b8ull);
-    else WARN("not an x86-64 FMA build: the recorded hash does not apply; only the thread counts are compared");
+    else WARN("not the project's Release flags on x86-64 with FMA: the recorded hash does not apply; only the thread counts are compared");
 }

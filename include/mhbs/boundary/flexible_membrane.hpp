@@ -75,11 +75,16 @@ public:
     /// A specimen occupying [x0, x1] x [y0, y1]: platens at y0 and y1, chains just outside x0 and x1.
     flexible_membrane(const membrane_settings& s, double x0, double y0, double x1, double y1) : s_(s) {
         s_.validate();
+        check_box("membrane", x0, y0, x1, y1);
         const double w = x1 - x0;
         platens_ = rigid_walls({{x0 - 2 * w, y0, x1 + 2 * w, y0, 0, 0, s.platen_stiffness},
                                 {x1 + 2 * w, y1, x0 - 2 * w, y1, 0, 0, s.platen_stiffness}});
         const double rc = s.disc_radius, h = y1 - y0;
-        const auto n = std::size_t(std::ceil(h / (2 * rc))) + 1;  // spacing <= chain disc diameter
+        const double chain_discs = std::ceil(h / (2 * rc)) + 1;  // spacing <= chain disc diameter
+        if (!(chain_discs <= 1e7))  // checked before the cast (a huge box was found by fuzzing)
+            throw invalid_parameter("membrane", fmt::format("a box {} m high needs {:.3g} chain discs of radius {} m; at "
+                                                            "most 1e7", h, chain_discs, rc));
+        const auto n = std::size_t(chain_discs);
         for (int side = 0; side < 2; ++side) {
             chain& c = chains_[side];
             const double xc = side == 0 ? x0 - rc : x1 + rc;
@@ -208,18 +213,22 @@ public:
         const auto d = bounding_domain(p);
         double r_max = 0;
         for (std::size_t k = 0; k < p.size(); ++k) r_max = std::max(r_max, double(p.r[k]));
-        const double cell = r_max + s_.disc_radius + margin + 1e-12;
+        double cell = r_max + s_.disc_radius + margin + 1e-12;
+        // Keep the grid no larger than a few cells per disc, whatever the spread (a disc far away
+        // would otherwise ask for a grid, or an integer, beyond any size: found by fuzzing).
+        while (((d.x1 - d.x0) / cell + 1) * ((d.y1 - d.y0) / cell + 1) > 4.0 * double(p.size()) + 64) cell *= 1.5;
         const auto nx = std::int64_t((d.x1 - d.x0) / cell) + 1, ny = std::int64_t((d.y1 - d.y0) / cell) + 1;
         std::vector<std::vector<std::uint32_t>> bins(std::size_t(nx * ny));
         for (std::size_t k = 0; k < p.size(); ++k) {
-            const auto cx = std::int64_t((double(p.x[k]) - d.x0) / cell), cy = std::int64_t((double(p.y[k]) - d.y0) / cell);
+            const auto cx = std::int64_t(std::clamp((double(p.x[k]) - d.x0) / cell, 0.0, double(nx - 1)));
+            const auto cy = std::int64_t(std::clamp((double(p.y[k]) - d.y0) / cell, 0.0, double(ny - 1)));
             bins[std::size_t(cy * nx + cx)].push_back(std::uint32_t(k));
         }
         for (int side = 0; side < 2; ++side) {
             const chain& c = chains_[side];
             for (std::size_t k = 0; k < c.x.size(); ++k) {
-                const auto cx = std::int64_t(std::floor((c.x[k] - d.x0) / cell));
-                const auto cy = std::int64_t(std::floor((c.y[k] - d.y0) / cell));
+                const auto cx = std::int64_t(std::floor(std::clamp((c.x[k] - d.x0) / cell, -2.0, double(nx) + 1)));
+                const auto cy = std::int64_t(std::floor(std::clamp((c.y[k] - d.y0) / cell, -2.0, double(ny) + 1)));
                 for (std::int64_t qy = cy - 1; qy <= cy + 1; ++qy)
                     for (std::int64_t qx = cx - 1; qx <= cx + 1; ++qx) {
                         if (qx < 0 || qy < 0 || qx >= nx || qy >= ny) continue;

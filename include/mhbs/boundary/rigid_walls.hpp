@@ -67,6 +67,7 @@ public:
 
     /// Four walls enclosing [x0, x1] x [y0, y1]; order: bottom, right, top, left.
     static rigid_walls box(double x0, double y0, double x1, double y1, double kn = 3.0e10) {
+        check_box("walls", x0, y0, x1, y1);
         return rigid_walls({{x0, y0, x1, y0, 0, 0, kn}, {x1, y0, x1, y1, 0, 0, kn},
                             {x1, y1, x0, y1, 0, 0, kn}, {x0, y1, x0, y0, 0, 0, kn}});
     }

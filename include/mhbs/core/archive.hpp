@@ -119,14 +119,22 @@ public:
                 v.resize(n);
                 for (auto& e : v) (*this)(e);
             }
+        } else if constexpr (std::is_same_v<U, bool>) {
+            // Any byte but 0 or 1 is no bool: reading it as one is undefined (found by fuzzing).
+            std::uint8_t b = 0;
+            (*this)(b);
+            if (b > 1) fail(fmt::format("a flag holds {}, neither 0 nor 1", int(b)));
+            v = b == 1;
         } else if constexpr (detail::is_optional<U>::value) {
             std::uint8_t present = 0;
             (*this)(present);
             if (present > 1) fail("an optional's flag is neither 0 nor 1");
-            v.reset();
             if (present) {
-                v.emplace();
-                (*this)(*v);
+                typename U::value_type value{};
+                (*this)(value);
+                v = std::move(value);
+            } else {
+                v.reset();
             }
         } else if constexpr (detail::is_pair<U>::value) {
             (*this)(v.first);

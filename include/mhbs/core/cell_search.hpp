@@ -49,8 +49,9 @@ bool cell_pairs(const X* x, const X* y, std::size_t n, cell_grid g, Near&& near,
     std::vector<std::uint32_t> cell_of(n);
     std::vector<std::uint32_t> start(std::size_t(nx * ny) + 1, 0);
     for (std::size_t k = 0; k < n; ++k) {
-        const auto cx = std::clamp<std::int64_t>(std::int64_t((double(x[k]) - g.x0) / sx), 0, nx - 1);
-        const auto cy = std::clamp<std::int64_t>(std::int64_t((double(y[k]) - g.y0) / sy), 0, ny - 1);
+        // Clamped before the cast: a point far outside the grid would overflow the integer.
+        const auto cx = std::int64_t(std::clamp((double(x[k]) - g.x0) / sx, 0.0, double(nx - 1)));
+        const auto cy = std::int64_t(std::clamp((double(y[k]) - g.y0) / sy, 0.0, double(ny - 1)));
         cell_of[k] = std::uint32_t(cy * nx + cx);
         ++start[cell_of[k] + 1];
     }

@@ -18,6 +18,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "mhbs/core/aligned_vector.hpp"
 #include "mhbs/core/pair.hpp"
 
@@ -62,6 +64,28 @@ public:
     template <class Ar>
     void serialize(Ar& ar) {
         ar(i)(j)(history)(fn)(fs)(m)(fx)(fy)(offsets)(incidence)(count_);
+        if constexpr (Ar::reading) {
+            // The force loop runs over padded rows: every column must hold them.
+            const std::size_t rows = padded_size<S>(count_);
+            bool ok = i.size() >= rows && j.size() >= rows && incidence.size() == 2 * count_;
+            for (const auto* col : {&fn, &fs, &m, &fx, &fy}) ok = ok && col->size() >= rows;
+            for (const auto& col : history) ok = ok && col.size() >= rows;
+            if (!ok) ar.fail("a contact column does not hold the contact count");
+            for (std::size_t c = 0; c < count_; ++c)
+                if (!(i[c] < j[c])) ar.fail(fmt::format("contact {} is not an ordered pair", c));
+            for (std::uint32_t e : incidence)
+                if (e >= 2 * count_) ar.fail("an incidence entry points past the contacts");
+        }
+    }
+
+    /// With the particle count known: pairs and the incidence index fit it (checkpoint reading).
+    [[nodiscard]] bool fits(std::size_t particle_count) const noexcept {
+        if (offsets.size() != particle_count + 1 || offsets.front() != 0 || offsets.back() != incidence.size()) return false;
+        for (std::size_t p = 0; p + 1 < offsets.size(); ++p)
+            if (offsets[p] > offsets[p + 1]) return false;
+        for (std::size_t c = 0; c < count_; ++c)
+            if (j[c] >= particle_count) return false;
+        return true;
     }
 
     /// Replaces the rows by `candidates` (sorted, unique), carrying the history of pairs present

@@ -69,6 +69,9 @@ struct particle_store {
     template <class Ar>
     void serialize(Ar& ar) {
         ar(x)(y)(vx)(vy)(w)(rotation)(fx)(fy)(torque)(r)(inv_m)(inv_inertia)(count_);
+        if constexpr (Ar::reading)
+            for (auto* c : columns())
+                if (c->size() < count_) ar.fail("a particle column is shorter than the particle count");
     }
 
     void reserve(std::size_t n) {

@@ -226,6 +226,10 @@ public:
         ar(particles_)(contacts_)(boundary_)(travel_bound_)(critical_)(dt_)(time_)(r_min_)(steps_)(rebuilds_);
         ar(force_rebuild_)(bonds_formed_);
         if constexpr (contact_law::has_bond) ar(bonds_);
+        if constexpr (Ar::reading) {
+            if (!contacts_.fits(particles_.size())) ar.fail("its contacts do not fit its discs");
+            if (!(dt_ > 0) || !std::isfinite(dt_)) ar.fail(fmt::format("its time step {} is not positive", dt_));
+        }
     }
 
     /// Rebuilds contacts now with a wider margin (e.g. to find pairs across a gap for bonding).

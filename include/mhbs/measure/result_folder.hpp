@@ -105,6 +105,10 @@ namespace detail {
             char* end = nullptr;
             const double v = std::strtod(p, &end);
             if (end == p) throw invalid_parameter("result file", fmt::format("'{}' line {}: bad number", path, number));
+            // mhbs writes only finite numbers: inf or nan means the file was damaged or hand-edited.
+            if (!std::isfinite(v))
+                throw invalid_parameter("result file", fmt::format("'{}' line {}: column '{}' is {}, not a finite number",
+                                                                   path, number, columns[k], v));
             row.push_back(v);
             p = end;
             if (k + 1 < columns.size()) {
@@ -131,6 +135,9 @@ namespace detail {
     disc_state d;
     d.state = state;
     for (const auto& row : detail::read_numeric_csv(state_file(dir, "particles", state), {"x", "y", "r", "rotation"})) {
+        if (!(row[2] > 0))
+            throw invalid_parameter("result file", fmt::format("'{}' disc {}: radius {} is not > 0",
+                                                               state_file(dir, "particles", state), d.x.size(), row[2]));
         d.x.push_back(row[0]);
         d.y.push_back(row[1]);
         d.r.push_back(row[2]);
@@ -148,7 +155,12 @@ namespace detail {
     if (available) *available = ok;
     std::vector<broken_bond> out;
     if (!ok) return out;
-    for (const auto& row : detail::read_numeric_csv(path, {"x", "y", "mode"})) out.push_back({row[0], row[1], int(row[2])});
+    for (const auto& row : detail::read_numeric_csv(path, {"x", "y", "mode"})) {
+        if (!(row[2] == 1 || row[2] == 2 || row[2] == 3 || row[2] == 4))
+            throw invalid_parameter("result file", fmt::format("'{}' bond {}: failure mode {} is not 1, 2, 3 or 4", path,
+                                                               out.size(), row[2]));
+        out.push_back({row[0], row[1], int(row[2])});
+    }
     return out;
 }
 
@@ -323,6 +335,7 @@ struct biaxial_summary {
     auto need = [&](std::string_view key) {
         const auto v = json_number(text, key);
         if (!v) throw invalid_parameter("summary", fmt::format("'{}' has no number '{}'", source, key));
+        if (!std::isfinite(*v)) throw invalid_parameter("summary", fmt::format("'{}': '{}' is {}, not a finite number", source, key, *v));
         return *v;
     };
     biaxial_summary s;

@@ -121,6 +121,15 @@ public:
         biaxial_simulation sim = make_simulation(st);
         log("boundary", fmt::format("{}, dt = {:.4g} s ({})", sim.boundary().describe(), sim.dt(),
                                     sim.critical().describe()));
+        // A platen that covers a history row's strain in one step gives rows of nothing but start-up
+        // (density scaling 1e12 sheared 200 discs by 2 % per step). Bonds only shorten dt later.
+        if (s_.strain_rate * sim.dt() > s_.sample_strain)
+            throw invalid_parameter(
+                "density_scaling", s_.time_step.density_scaling,
+                fmt::format("a value that leaves at least one step per history row: at dt = {:.3g} s the platen covers "
+                            "{:.3g} of axial strain a step, more than sample_strain = {:.3g}; lower the density scaling "
+                            "or the strain rate",
+                            sim.dt(), s_.strain_rate * sim.dt(), s_.sample_strain));
         return proceed(sim, st, obs, ck, t_start);
     }
 
@@ -138,6 +147,30 @@ public:
     /// are the checkpoint's. The observer's restore() gets its saved state and the rows so far.
     biaxial_result resume(const checkpoint_file& f, const biaxial_observer& obs, checkpoint_settings ck) {
         const double t_start = detail::clock_seconds();
+        auto [st, sim, observer_state] = load(f, ck);
+        if (obs.restore) obs.restore(observer_state, st.res);
+        logger(obs)("resume", fmt::format("continuing at step {} ({}, axial strain {:.4g} %)", sim.step_count(),
+                                         st.phase == run_phase::shearing ? "shear" : "consolidation",
+                                         st.phase == run_phase::shearing && !st.res.history.empty()
+                                             ? 100 * st.res.history.back().eps_a
+                                             : 0.0));
+        return proceed(sim, st, obs, ck, t_start);
+    }
+
+    /// Reads and checks the whole of a checkpoint without running anything (what resume() does
+    /// before it continues); throws invalid_parameter naming the cause.
+    void check(const checkpoint_file& f) const {
+        checkpoint_settings ck;
+        (void)load(f, ck);
+    }
+
+private:
+    enum class run_phase : std::uint8_t { start, consolidating, shearing };
+    struct run_state;
+    struct loaded;
+
+    /// The state a checkpoint holds; `ck` takes its intervals (its directory is kept).
+    loaded load(const checkpoint_file& f, checkpoint_settings& ck) const {
         const std::string what = fmt::format("checkpoint '{}'", f.path);
         if (f.scene != scene_name())
             throw invalid_parameter(what, fmt::format("is of scene type '{}', this test is '{}'", f.scene, scene_name()));
@@ -161,17 +194,8 @@ public:
         std::string observer_state;
         ar(observer_state);
         if (!ar.done()) ar.fail("bytes are left after its last field");
-        if (obs.restore) obs.restore(observer_state, st.res);
-        logger(obs)("resume", fmt::format("continuing at step {} ({}, axial strain {:.4g} %)", sim.step_count(),
-                                         st.phase == run_phase::shearing ? "shear" : "consolidation",
-                                         st.phase == run_phase::shearing && !st.res.history.empty()
-                                             ? 100 * st.res.history.back().eps_a
-                                             : 0.0));
-        return proceed(sim, st, obs, ck, t_start);
+        return {std::move(st), std::move(sim), std::move(observer_state)};
     }
-
-private:
-    enum class run_phase : std::uint8_t { start, consolidating, shearing };
 
     /// Where the shear stage stands: what its loop carries from one history row to the next.
     struct shear_progress {
@@ -200,7 +224,15 @@ private:
         template <class Ar>
         void serialize(Ar& ar) {
             ar(phase)(discs)(d50)(solid)(r_min)(h0)(a0)(res)(consolidation)(shear)(checkpoints);
+            if constexpr (Ar::reading)
+                if (int(phase) > int(run_phase::shearing)) ar.fail(fmt::format("its phase {} is unknown", int(phase)));
         }
+    };
+
+    struct loaded {
+        run_state st;
+        biaxial_simulation sim;
+        std::string observer_state;
     };
 
     static auto logger(const biaxial_observer& obs) {
@@ -396,6 +428,7 @@ private:
             sh.next_checkpoint = checkpoint_strain;
         }
         const std::int64_t piece_step0 = sim.step_count();  // the rate of this piece of the run
+        const double piece_fraction0 = (h0 - sim.boundary().height()) / h0 / s_.max_strain;
 
         const std::array<std::pair<char, double>, 3> fixed{{{'C', 0.02}, {'D', 0.06}, {'E', 0.10}}};
         double last_report = t0;
@@ -448,7 +481,8 @@ private:
                 last_report = now;
                 const double fraction = m.eps_a / s_.max_strain;
                 const double rate = double(sim.step_count() - piece_step0) / std::max(now - t0, 1e-9);
-                const double left = fraction > 0 ? (now - t0) * (1 - fraction) / fraction : -1.0;
+                const double done = fraction - piece_fraction0;  // of this piece, so a resumed run estimates right
+                const double left = done > 0 ? (now - t0) * (1 - fraction) / done : -1.0;
                 obs.progress("shear", fraction, m, rate, left);
             }
         }
