@@ -41,7 +41,8 @@ ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 STEPS=${STEPS:-2000}
 REPEATS=${REPEATS:-3}
 PARTICLES=${PARTICLES:-24000}
-SEED=${SEED:-2}          # seed 1 of generate_specimen(for_particles(24000)) stops with a blow-up
+SEED=${SEED:-2}          # seed 2 keeps earlier results comparable; seed 1 also generates (166 s, e 0.2700 on ddae801:
+                         # "scaling pack 24000 1 out.txt"), the old note of a blow-up there was stale
 SETTLE=${SETTLE:-4000}
 PRESSURE=${PRESSURE:-0}  # > 0: press the settled packing between servo walls to this stress (Pa)
 WARMUP=${WARMUP:-50}
