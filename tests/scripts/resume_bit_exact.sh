@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Checkpoint and resume are bit-exact: a biaxial run killed with SIGKILL and resumed gives the same
 # history.csv and particles_<S>.csv (cmp) as the same run uninterrupted, and summary.json differs
-# only in wall-clock fields. Kill points: during consolidation, right after a shear checkpoint,
-# between two shear checkpoints; resumed with 1 and 2 threads; each post-failure policy. Then: the
+# only in wall-clock fields. Kill points: during consolidation, right after the first shear
+# checkpoint, between the first two; resumed with 1 and 2 threads; each post-failure policy. Then: the
 # newest checkpoint damaged (the older one is used, and said so), both damaged (refused, exit 2,
 # nothing in the folder changed).
 # Usage: resume_bit_exact.sh path/to/biaxial work-dir
@@ -14,6 +14,8 @@ mkdir -p "$dir"
 fail() { echo "FAIL: $*"; exit 1; }
 common=(--particles 200 --strain-rate 0.5 --max-strain 0.02 --sample-strain 1e-4 --checkpoint-every 0.004
         --checkpoint-steps 1000 --quiet)
+loud=()  # the same options with progress, whose log names each checkpoint
+for a in "${common[@]}"; do [[ $a != --quiet ]] && loud+=("$a"); done
 without_clock() { grep -v -E '"(wall_seconds|steps_per_second|threads)"' "$1"; }  # threads: those of the piece that finished
 same_results() {  # same_results REFERENCE RESUMED WHAT
   cmp "$1/history.csv" "$2/history.csv" || fail "$3: history.csv differs"
@@ -47,10 +49,17 @@ kill_at() {
 cases=0
 for policy in stiff_debris eq5a residual_caps; do
   ref=$dir/ref_$policy
-  OMP_NUM_THREADS=1 "$biaxial" "${common[@]}" --post-failure "$policy" --threads 1 --out "$ref" >/dev/null 2>&1 ||
+  OMP_NUM_THREADS=1 "$biaxial" "${loud[@]}" --post-failure "$policy" --threads 1 --out "$ref" >"$ref.log" 2>&1 ||
     fail "reference run ($policy) failed"
+  # Kill points by phase, from the reference run's log (the sequence numbers depend on how many
+  # steps consolidation takes, which other compiler flags change): the third checkpoint (during
+  # consolidation) and the first two checkpoints of shear.
+  shear=$(awk '/^\[shear\] strain rate/ { s = 1 } s && /^\[checkpoint\]/ { sub(/.*checkpoint_0*/, ""); sub(/\.bin.*/, ""); print }' "$ref.log")
+  first=$(echo "$shear" | sed -n 1p)
+  second=$(echo "$shear" | sed -n 2p)
+  [[ -n $first && -n $second && $first -gt 3 ]] || fail "reference log ($policy) has no consolidation and two shear checkpoints"
   threads=1
-  for point in "3 0" "12 0" "13 0.05"; do
+  for point in "3 0" "$first 0" "$second 0.05"; do
     read -r seq extra <<<"$point"
     run=$dir/kill_${policy}_$seq
     kill_at "$run" "$seq" "$extra" "$policy"
@@ -63,17 +72,17 @@ for policy in stiff_debris eq5a residual_caps; do
     cases=$((cases + 1))
   done
 done
-# The newest checkpoint damaged: the older one is used.
+# The newest checkpoint damaged: the older one is used (kill points of the last policy's reference).
 run=$dir/damaged
-kill_at "$run" 13 0.05 stiff_debris
+kill_at "$run" "$second" 0.05 residual_caps
 newest=$(ls "$run"/checkpoints/checkpoint_*.bin | tail -1)
 printf 'X' | dd of="$newest" bs=1 seek=200 conv=notrunc 2>/dev/null
 OMP_NUM_THREADS=1 "$biaxial" --resume "$run" --quiet >"$run.log" 2>&1 || fail "resume past a damaged checkpoint failed: $(cat "$run.log")"
 grep -q "skipped:.*checksum" "$run.log" || fail "the damaged checkpoint was not reported: $(cat "$run.log")"
-same_results "$dir/ref_stiff_debris" "$run" "resumed from the older checkpoint"
+same_results "$dir/ref_residual_caps" "$run" "resumed from the older checkpoint"
 # Both damaged: refused, and the folder is left as it was.
 run=$dir/refused
-kill_at "$run" 13 0.05 stiff_debris
+kill_at "$run" "$second" 0.05 residual_caps
 for f in "$run"/checkpoints/checkpoint_*.bin; do truncate -s 100 "$f"; done
 cp -r "$run" "$run.before"
 OMP_NUM_THREADS=1 "$biaxial" --resume "$run" --quiet >"$run.log" 2>&1
