@@ -1,0 +1,534 @@
+"""The study's report: markdown with PNG figures and tables, from the files the workflow made.
+
+Called by the Snakefile's report rule when every job succeeded, and by its error handler
+(partial=True) when some failed: then every job whose output is missing is listed, a failed one
+with its log, and the figures show what exists. Also writes failed.txt (one failed job a line:
+rule, id, log) into the study's folder.
+"""
+import csv
+import glob
+import json
+import math
+import os
+import subprocess
+
+MODES = ("tension", "compression", "shear_tension", "shear_compression")
+MODE_LABELS = ("tension", "compression", "shear-tension", "shear-compression")
+BAND_TYPES = {0: "no band", 1: "1: two bands reach the lower platen", 2: "2: a band reaches a platen",
+              3: "3: a band reaches neither platen"}
+
+
+def _load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def _tail(path, n=4):
+    try:
+        with open(path, errors="replace") as f:
+            lines = [ln.rstrip() for ln in f.read().replace("\r", "\n").split("\n") if ln.strip()]
+        return lines[-n:]
+    except OSError:
+        return []
+
+
+def _num(x, spec, scale=1.0):
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "-"
+    return format(x * scale, spec)
+
+
+class Results:
+    """Status of every job and the data of those that succeeded."""
+
+    def __init__(self, plan):
+        self.plan = plan
+        self.status = {}  # (rule, id) -> ok | failed | blocked | not run
+        for rule, jid, ups in plan.jobs():
+            if os.path.exists(plan.outputs(rule, jid)):
+                s = "ok"
+            elif os.path.exists(plan.log(rule, jid)):
+                s = "failed"
+            elif any(self.status.get(u) in ("failed", "blocked") for u in ups):
+                s = "blocked"
+            else:
+                s = "not run"
+            self.status[(rule, jid)] = s
+        self.summary, self.bands, self.envelope = {}, {}, {}
+        for rid in plan.runs:
+            if self.status[("biaxial", rid)] == "ok":
+                self.summary[rid] = _load(plan.summary(rid))
+            if self.status[("localization", rid)] == "ok":
+                self.bands[rid] = _load(plan.bands(rid))
+        for eid in plan.envelopes:
+            if self.status[("envelope", eid)] == "ok":
+                self.envelope[eid] = _load(plan.envelope(eid))
+
+    def failed(self):
+        return [(r, j) for (r, j), s in self.status.items() if s == "failed"]
+
+    def missing(self):
+        return [(r, j, s) for (r, j), s in self.status.items() if s in ("blocked", "not run")]
+
+    def band(self, rid, state):
+        """(eps_a, band type, band count, thickness D50, inclination deg) at a state, since O."""
+        b = self.bands.get(rid, {}).get("results", {}).get(state)
+        if not b:
+            return None
+        avg = b.get("since_O", {}).get("average", {})
+        b1 = avg.get("band_1", {})
+        return (b.get("eps_a"), avg.get("type"), avg.get("band_count", 0), b1.get("thickness_d50"),
+                b1.get("inclination_deg"))
+
+    def band_type(self, rid):
+        """Band type at the plan's band state, or at the latest state analysed when it was not reached."""
+        res = self.bands.get(rid, {}).get("results", {})
+        for s in [self.plan.band_state] + [s for s in "EDCBA" if s != self.plan.band_state]:
+            if s in res:
+                b = self.band(rid, s)
+                return b[1], s
+        return None, None
+
+
+def equilibrium_curve(plan, pressures):
+    """T_eq(sigma_w) from the project's own mh_properties (docs/hydrate.md, Eq. 12)."""
+    prog = os.path.join(plan.bin, "mh_properties")
+    out = []
+    for p in pressures:
+        try:
+            r = subprocess.run([prog, "--temperature", "280", "--water-pressure", f"{p:.10g}", "--json"],
+                               capture_output=True, text=True, check=True)
+            out.append(json.loads(r.stdout)["T_eq"])
+        except (OSError, subprocess.CalledProcessError, ValueError, KeyError):
+            return None
+    return out
+
+
+def margin(plan, T, w):
+    prog = os.path.join(plan.bin, "mh_properties")
+    try:
+        r = subprocess.run([prog, "--temperature", f"{T:.10g}", "--water-pressure", f"{w:.10g}", "--json"],
+                           capture_output=True, text=True, check=True)
+        return json.loads(r.stdout)["margin_beyond_equilibrium_K"]
+    except (OSError, subprocess.CalledProcessError, ValueError, KeyError):
+        return None
+
+
+def _label(run):
+    return f"{run['T']:g} K, {run['w'] / 1e6:g} MPa, {run['s3'] / 1e3:g} kPa"
+
+
+class Writer:
+    def __init__(self, plan, res, partial):
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        self.plt = plt
+        self.plan, self.res, self.partial = plan, res, partial
+        self.figdir = plan.figures_dir()
+        self.reldir = os.path.relpath(self.figdir, os.path.dirname(plan.report))
+        os.makedirs(self.figdir, exist_ok=True)
+        for old in glob.glob(os.path.join(self.figdir, "*.png")):
+            os.remove(old)
+        self.md = []
+        self.multi = len(plan.variants) > 1
+
+    def p(self, *lines):
+        self.md.extend(lines)
+
+    def fig(self, fig, name, alt):
+        fig.savefig(os.path.join(self.figdir, name), dpi=110, bbox_inches="tight")
+        self.plt.close(fig)
+        self.p(f"![{alt}]({self.reldir}/{name})", "")
+
+    def rel(self, path):
+        r = os.path.relpath(path, self.plan.root)
+        return path if r.startswith("..") else r
+
+    def vlabel(self, v):
+        return f" ({v})" if self.multi else ""
+
+    # Sections.
+    def header(self):
+        plan = self.plan
+        if plan.report_head:
+            with open(plan.report_head) as f:
+                self.p(f.read().rstrip(), "")
+        self.p(f"## Results: {plan.name}", "")
+        n_ok = sum(1 for s in self.res.status.values() if s == "ok")
+        self.p(f"Generated by the study workflow (`workflows/study/Snakefile`) from `{self.rel(plan.out)}/`: "
+               f"{len(plan.runs)} biaxial runs, {len(plan.envelopes)} envelopes; {n_ok} of "
+               f"{len(self.res.status)} jobs have their results.", "")
+        if self.partial:
+            self.p(f"**Incomplete.** {len(self.res.failed())} job(s) failed and {len(self.res.missing())} did not run; "
+                   "this report shows the results that exist. "
+                   "Rerunning the same command redoes only the missing jobs.", "")
+        variants = ", ".join(f"`{v['name']}` ({' '.join(f'--{k} {x}' for k, x in v['options'].items())})"
+                             for v in plan.variants)
+        self.p(f"Runs: {variants}; OpenMP threads per run: {plan.threads}.", "")
+        inv = os.path.join(plan.out, "invocations.txt")
+        if os.path.exists(inv):
+            with open(inv) as f:
+                lines = f.read().rstrip().split("\n")
+            self.p("Invocations (the exact commands and versions, newest last; `invocations.txt`):", "", "```",
+                   *lines[-6:], "```", "")
+        versions = {}
+        for rid in plan.runs:
+            try:
+                with open(os.path.join(plan.runs[rid]["dir"], "command.txt")) as f:
+                    lines = f.read().split("\n")
+                key = " / ".join(ln for ln in lines if ln.startswith(("version:", "program:")))
+                versions[key] = versions.get(key, 0) + 1
+            except OSError:
+                pass
+        if versions:
+            self.p("Programs that made the runs (each run's `command.txt` has its exact command):", "")
+            for k, n in versions.items():
+                self.p(f"- {n} run(s): {k}")
+            self.p("")
+
+    def failures(self):
+        failed = self.res.failed()
+        if not failed and not self.res.missing():
+            return
+        self.p("### Failed jobs", "")
+        if failed:
+            self.p("| job | log | last lines of the log |", "|---|---|---|")
+            for rule, jid in failed:
+                tail = " <br> ".join(ln.replace("|", "\\|") for ln in _tail(self.plan.log(rule, jid), 3))
+                why = self.plan.runs.get(jid, {}).get("why", "") if rule == "biaxial" else ""
+                self.p(f"| {rule} `{jid}`{' (' + why + ')' if why else ''} | `{self.rel(self.plan.log(rule, jid))}` "
+                       f"| {tail} |")
+            self.p("")
+        missing = self.res.missing()
+        if missing:
+            shown = ", ".join(f"{r} `{j}` ({'needs a failed job' if s == 'blocked' else s})" for r, j, s in missing[:12])
+            more = f", and {len(missing) - 12} more" if len(missing) > 12 else ""
+            self.p(f"Not run ({len(missing)}): {shown}{more}.", "")
+
+    def envelopes(self):
+        plan, res = self.plan, self.res
+        self.p("### Strength envelopes: c and phi against T and against sigma_w", "")
+        if not plan.envelopes:
+            self.p("No envelope in this study.", "")
+            return
+        fig, ax = self.plt.subplots(2, 2, figsize=(10, 7.5))
+        drawn = [False, False]
+        for vi, v in enumerate(plan.variants):
+            es = [e for e in plan.envelopes.values() if e["variant"] == v["name"] and e["id"] in res.envelope]
+            for row, (key, other, xs) in enumerate((("w", "T", "T"), ("T", "w", "w"))):
+                groups = {}
+                for e in es:
+                    groups.setdefault(e[key], []).append(e)
+                for fixed, g in sorted(groups.items()):
+                    if len(g) < 2:
+                        continue
+                    g.sort(key=lambda e: e[xs])
+                    x = [e[xs] / (1e6 if xs == "w" else 1) for e in g]
+                    fixed_txt = f"sigma_w = {fixed / 1e6:g} MPa" if key == "w" else f"T = {fixed:g} K"
+                    for kind, style in (("peak", "-o"), ("residual", "--s")):
+                        c = [res.envelope[e["id"]][f"cohesion_{kind}"] / 1e3 for e in g]
+                        phi = [res.envelope[e["id"]][f"phi_{kind}_deg"] for e in g]
+                        lab = f"{kind}, {fixed_txt}{self.vlabel(v['name'])}"
+                        ax[row][0].plot(x, c, style, label=lab)
+                        ax[row][1].plot(x, phi, style, label=lab)
+                    drawn[row] = True
+        for row, (xl, need) in enumerate((("T (K)", "two temperatures at one sigma_w"),
+                                          ("sigma_w (MPa)", "two water pressures at one T"))):
+            for col, yl in enumerate(("c (kPa)", "phi (deg)")):
+                a = ax[row][col]
+                a.set_xlabel(xl)
+                a.set_ylabel(yl)
+                a.grid(alpha=0.3)
+                if drawn[row]:
+                    a.legend(fontsize=7)
+                else:
+                    a.text(0.5, 0.5, f"needs {need}", ha="center", va="center", transform=a.transAxes)
+        fig.suptitle("Mohr-Coulomb fits of peak and residual q (envelope.json of each condition)")
+        fig.tight_layout()
+        self.fig(fig, "envelopes.png", "c and phi against T and sigma_w")
+        self.p("| condition | sigma_3 (kPa) | peak c (kPa) | peak phi (deg) | R2 | residual c (kPa) | "
+               "residual phi (deg) | R2 |", "|---|---|---|---|---|---|---|---|")
+        for eid, e in plan.envelopes.items():
+            j = res.envelope.get(eid)
+            s3 = ", ".join(f"{s / 1e3:g}" for s in e["confining"])
+            cond = f"{e['T']:g} K, {e['w'] / 1e6:g} MPa{self.vlabel(e['variant'])}"
+            if j is None:
+                self.p(f"| {cond} | {s3} | {res.status[('envelope', eid)]} | | | | | |")
+                continue
+            self.p(f"| {cond} | {s3} | {_num(j['cohesion_peak'], '.1f', 1e-3)} | {_num(j['phi_peak_deg'], '.1f')} "
+                   f"| {_num(j['r2_peak'], '.3f')} | {_num(j['cohesion_residual'], '.1f', 1e-3)} | "
+                   f"{_num(j['phi_residual_deg'], '.1f')} | {_num(j['r2_residual'], '.3f')} |")
+        self.p("", "Two pressures give an exact line (R2 = 1); the peak is the largest q of the run, the residual "
+               "the mean q over its last 0.02 of axial strain.", "")
+
+    def failure_modes(self):
+        plan, res = self.plan, self.res
+        self.p("### Bond failure modes per condition", "")
+        rids = [r for r in plan.runs if r in res.summary]
+        if not rids:
+            self.p("No finished run.", "")
+            return
+        rids.sort(key=lambda r: (plan.runs[r]["variant"], plan.runs[r]["T"], plan.runs[r]["w"], plan.runs[r]["s3"]))
+        fig, a = self.plt.subplots(figsize=(8, 0.9 + 0.32 * len(rids)))
+        left = [0.0] * len(rids)
+        labels = [_label(plan.runs[r]) + self.vlabel(plan.runs[r]["variant"]) for r in rids]
+        for m, ml in zip(MODES, MODE_LABELS):
+            frac = []
+            for r in rids:
+                s = res.summary[r]
+                total = sum(s[f"broken_{k}"] for k in MODES)
+                frac.append(100 * s[f"broken_{m}"] / total if total else 0)
+            a.barh(range(len(rids)), frac, left=left, label=ml)
+            left = [x + y for x, y in zip(left, frac)]
+        a.set_yticks(range(len(rids)), labels, fontsize=8)
+        a.invert_yaxis()
+        a.set_xlabel("share of the broken bonds (%)")
+        a.set_xlim(0, 100)
+        a.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.01, 0.5))
+        a.set_title("Failure-mode mix at the end of each run")
+        self.fig(fig, "failure_modes.png", "failure-mode mix per run")
+        self.p("| run (T, sigma_w, sigma_3) | bonds | broken | " + " | ".join(f"{m} %" for m in MODE_LABELS) + " |",
+               "|---|---|---|" + "---|" * len(MODES))
+        for r, lab in zip(rids, labels):
+            s = res.summary[r]
+            total = sum(s[f"broken_{k}"] for k in MODES)
+            shares = " | ".join(_num(100 * s[f"broken_{m}"] / total if total else None, ".1f") for m in MODES)
+            self.p(f"| {lab} | {s['bonds_initial']} | {total} | {shares} |")
+        self.p("")
+
+    def band_strain(self):
+        plan, res = self.plan, self.res
+        self.p(f"### Shear band thickness and inclination against strain (states {', '.join(plan.band_states)})", "")
+        s3_map = (plan.config.get("map") or {}).get("confining")
+        rids = [r for r in plan.runs if r in res.bands and (s3_map is None or plan.runs[r]["s3"] == float(s3_map))]
+        if not rids:
+            self.p("No analysed run.", "")
+            return
+        if s3_map is not None:
+            self.p(f"Runs at sigma_3' = {float(s3_map) / 1e3:g} kPa; the band is the first band of the average of the "
+                   "four criteria, deformation since O (`localization`, docs/analysis.md).", "")
+        fig, ax = self.plt.subplots(1, 2, figsize=(11, 4.2))
+        rows = []
+        for r in sorted(rids, key=lambda r: (plan.runs[r]["T"], plan.runs[r]["w"])):
+            pts = [(s,) + self.res.band(r, s) for s in plan.band_states if self.res.band(r, s)]
+            rows.append((r, {p[0]: p for p in pts}))
+            pts = [p for p in pts if p[3]]
+            if not pts:
+                continue
+            lab = _label(plan.runs[r]) + self.vlabel(plan.runs[r]["variant"])
+            ax[0].plot([100 * p[1] for p in pts], [p[4] for p in pts], "-o", label=lab)
+            ax[1].plot([100 * p[1] for p in pts], [p[5] for p in pts], "-o", label=lab)
+        for a, yl in zip(ax, ("thickness (D50)", "inclination to the horizontal (deg)")):
+            a.set_xlim(0, 100 * float(plan.config.get("max_strain", 0.15)))
+            a.set_xlabel("axial strain (%)")
+            a.set_ylabel(yl)
+            a.grid(alpha=0.3)
+        if ax[0].lines:
+            ax[1].legend(fontsize=7, loc="center left", bbox_to_anchor=(1.02, 0.5))
+        fig.tight_layout()
+        self.fig(fig, "band_strain.png", "band thickness and inclination against axial strain")
+        self.p("| run | " + " | ".join(f"{s}: eps_a %, thickness D50, inclination deg" for s in plan.band_states) + " |",
+               "|---|" + "---|" * len(plan.band_states))
+        for r, by_state in rows:
+            cells = []
+            for s in plan.band_states:
+                p = by_state.get(s)
+                if p is None:
+                    cells.append("not reached")
+                elif not p[3]:
+                    cells.append(f"{100 * p[1]:.1f}: no band")
+                else:
+                    cells.append(f"{100 * p[1]:.1f}: {p[4]:.2f}, {p[5]:.1f}")
+            self.p(f"| {_label(plan.runs[r])}{self.vlabel(plan.runs[r]['variant'])} | " + " | ".join(cells) + " |")
+        self.p("")
+
+    def band_map(self):
+        plan, res = self.plan, self.res
+        mp = plan.config.get("map") or {}
+        self.p("### Band-type map in the (T, sigma_w) plane", "")
+        runs = [r for r in plan.runs.values() if "map" in r["roles"]]
+        if not runs:
+            self.p("No map in this study.", "")
+            return
+        s3 = float(mp.get("confining", runs[0]["s3"]))
+        self.p(f"Band type (docs/analysis.md section 6) at state {plan.band_state} (the latest analysed state where "
+               f"a run stopped before it), sigma_3' = {s3 / 1e3:g} kPa, against the hydrate equilibrium line "
+               "T_eq(sigma_w) of Eq. 12 (`mh_properties`); right of the line the hydrate is beyond equilibrium.", "")
+        ws = [r["w"] for r in runs]
+        lo, hi = max(0.0, 0.8 * min(ws)), 1.15 * max(ws)
+        pressures = [lo + (hi - lo) * k / 120 for k in range(121)]
+        curve = equilibrium_curve(plan, pressures)
+        names = [v["name"] for v in plan.variants]
+        fig, axes = self.plt.subplots(1, len(names), figsize=(6.2 * len(names), 4.8), squeeze=False)
+        markers = {0: ("o", "white"), 1: ("s", "tab:red"), 2: ("D", "tab:blue"), 3: ("^", "tab:green")}
+        for a, vname in zip(axes[0], names):
+            xs = [r["T"] for r in runs]
+            x0, x1 = min(xs) - 2, max(xs) + 2
+            if curve:
+                a.plot(curve, [p / 1e6 for p in pressures], "k-", lw=1.5, label="equilibrium T_eq(sigma_w)")
+                a.fill_betweenx([p / 1e6 for p in pressures], curve, max(x1, max(curve)), color="tab:red", alpha=0.08,
+                                label="beyond equilibrium")
+            seen = set()
+            for r in runs:
+                if r["variant"] != vname:
+                    continue
+                t, _ = res.band_type(r["id"])
+                x, y = r["T"], r["w"] / 1e6
+                if t is None:
+                    failed = res.status[("biaxial", r["id"])] == "failed" or \
+                        res.status[("localization", r["id"])] == "failed"
+                    lab = "failed" if failed else "not run"
+                    a.plot(x, y, "x" if failed else ".", color="tab:red" if failed else "grey", ms=10,
+                           label=None if lab in seen else lab)
+                    seen.add(lab)
+                    continue
+                m, col = markers.get(t, ("*", "k"))
+                lab = BAND_TYPES.get(t, f"type {t}")
+                a.plot(x, y, m, mfc=col, mec="k", ms=9, label=None if lab in seen else lab)
+                seen.add(lab)
+            a.set_xlabel("T (K)")
+            a.set_ylabel("sigma_w (MPa)")
+            a.grid(alpha=0.3)
+            a.set_title(f"sigma_3' = {s3 / 1e3:g} kPa{self.vlabel(vname)}", fontsize=10)
+            a.set_xlim(x0, x1)
+            a.set_ylim(lo / 1e6, hi / 1e6)
+            a.legend(fontsize=7, loc="best")
+        fig.tight_layout()
+        self.fig(fig, "band_map.png", "band type in the (T, sigma_w) plane with the equilibrium line")
+        if not curve:
+            self.p("(The equilibrium line is missing: `mh_properties` was not found next to the other programs.)", "")
+        self.p("| T (K) | sigma_w (MPa) | T - T_eq (K) | band type | at state | bands | peak q (kPa) | run |",
+               "|---|---|---|---|---|---|---|---|")
+        for r in sorted(runs, key=lambda r: (r["variant"], r["w"], r["T"])):
+            t, st = res.band_type(r["id"])
+            b = res.band(r["id"], st) if st else None
+            s = res.summary.get(r["id"])
+            mg = margin(plan, r["T"], r["w"]) if 200 <= r["T"] <= 330 else None
+            status = res.status[("biaxial", r["id"])]
+            if status == "ok" and t is None:
+                status = f"localization {res.status[('localization', r['id'])]}"
+            self.p(f"| {r['T']:g} | {r['w'] / 1e6:g} | {_num(mg, '+.2f')} | {BAND_TYPES.get(t, '-') if t is not None else '-'} "
+                   f"| {st or '-'} | {b[2] if b else '-'} | {_num(s['peak_q'] if s else None, '.1f', 1e-3)} "
+                   f"| {'ok' if t is not None else status} |")
+        self.p("", "T - T_eq > 0: beyond equilibrium; under the `paper` phase policy the bonds there still carry "
+               "load (docs/hydrate.md).", "")
+
+    def runs_table(self):
+        plan, res = self.plan, self.res
+        self.p("### Every run", "")
+        self.p("| run | status | peak q (kPa) | eps_a at peak (%) | residual q (kPa) | bonds | broken | band type |",
+               "|---|---|---|---|---|---|---|---|")
+        rows = []
+        for rid, r in plan.runs.items():
+            s = res.summary.get(rid)
+            t, st = res.band_type(rid)
+            broken = sum(s[f"broken_{k}"] for k in MODES) if s else None
+            self.p(f"| `{rid}` | {res.status[('biaxial', rid)]} | {_num(s['peak_q'] if s else None, '.1f', 1e-3)} | "
+                   f"{_num(s['eps_a_at_peak'] if s else None, '.2f', 100)} | "
+                   f"{_num(s['residual_q'] if s else None, '.1f', 1e-3)} | {s['bonds_initial'] if s else '-'} | "
+                   f"{broken if s else '-'} | {f'{t} at {st}' if t is not None else '-'} |")
+            row = {"run": rid, "variant": r["variant"], "T": r["T"], "sigma_w": r["w"], "sigma_3": r["s3"],
+                   "status": res.status[("biaxial", rid)], "band_type": t, "band_state": st}
+            if s:
+                row.update({k: s[k] for k in ("peak_q", "eps_a_at_peak", "residual_q", "bonds_initial")})
+                row.update({f"broken_{k}": s[f"broken_{k}"] for k in MODES})
+            for S in plan.band_states:
+                b = res.band(rid, S)
+                row[f"thickness_d50_{S}"] = b[3] if b else None
+                row[f"inclination_deg_{S}"] = b[4] if b else None
+            rows.append(row)
+        self.p("", f"Machine-readable: `{self.reldir}/runs.csv`.", "")
+        keys = []
+        for row in rows:
+            keys += [k for k in row if k not in keys]
+        with open(os.path.join(self.figdir, "runs.csv"), "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=keys)
+            w.writeheader()
+            w.writerows(rows)
+
+    def not_run(self):
+        plan = self.plan
+        if plan.report_head:
+            with open(plan.report_head) as f:
+                self.p(f.read().rstrip(), "")
+        self.p(f"## Results: {plan.name}", "", f"Not run yet: no result in `{self.rel(plan.out)}/`. The study has "
+               f"{len(plan.runs)} biaxial runs ({len(plan.variants)} variant(s)) and {len(plan.envelopes)} envelopes:", "")
+        for e in plan.envelopes.values():
+            self.p(f"- envelope at {e['T']:g} K, {e['w'] / 1e6:g} MPa: sigma_3' = "
+                   + ", ".join(f"{s / 1e3:g}" for s in e["confining"]) + " kPa")
+        mp = plan.config.get("map") or {}
+        if mp:
+            self.p(f"- band-type map at sigma_3' = {float(mp.get('confining', 1e6)) / 1e3:g} kPa: T = "
+                   + ", ".join(f"{float(t):g}" for t in mp.get("temperatures", [])) + " K x sigma_w = "
+                   + ", ".join(f"{float(w) / 1e6:g}" for w in mp.get("water_pressures", [])) + " MPa")
+        self.p("", "Variants: " + ", ".join(f"`{v['name']}`" for v in plan.variants) + ".", "")
+
+    def save(self):
+        tmp = self.plan.report + ".tmp"
+        with open(tmp, "w") as f:
+            f.write("\n".join(self.md).rstrip() + "\n")
+        os.replace(tmp, self.plan.report)
+
+
+def write(plan, log=None, partial=False):
+    """partial: written by the error handler; None: decide from what exists."""
+    res = Results(plan)
+    if partial is None:
+        partial = any(s != "ok" for s in res.status.values())
+    os.makedirs(plan.out, exist_ok=True)
+    with open(plan.failed_file(), "w") as f:
+        for rule, jid in res.failed():
+            f.write(f"{rule}\t{jid}\t{plan.log(rule, jid)}\n")
+    os.makedirs(os.path.dirname(plan.report), exist_ok=True)
+    w = Writer(plan, res, partial)
+    if any(s in ("ok", "failed") for s in res.status.values()):
+        w.header()
+        w.failures()
+        w.envelopes()
+        w.failure_modes()
+        w.band_strain()
+        w.band_map()
+        w.runs_table()
+    else:
+        w.not_run()
+    w.save()
+    if partial:
+        if os.path.exists(plan.report_done):
+            os.remove(plan.report_done)
+    else:
+        with open(plan.report_done, "w") as f:
+            f.write(plan.report + "\n")
+    msg = f"study: report {plan.report} ({len(res.failed())} failed jobs, {len(res.missing())} not run)"
+    print(msg)
+    if log:
+        with open(log, "w") as f:
+            f.write(msg + "\n")
+    return res
+
+
+if __name__ == "__main__":
+    # Report from whatever a study folder holds, without Snakemake (e.g. after stopping a study).
+    import argparse
+    import sys
+
+    import yaml
+
+    import study_plan
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("config", help="the study's config file (workflows/study/*.yaml)")
+    ap.add_argument("--root", default=study_plan.default_root(os.path.dirname(os.path.abspath(__file__)) + "/.."),
+                    help="the repository (paths in the config are relative to it)")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a config key (out, bin)")
+    a = ap.parse_args()
+    with open(a.config) as f:
+        cfg = yaml.safe_load(f)
+    for kv in a.set:
+        k, v = kv.split("=", 1)
+        cfg[k] = v
+    plan = study_plan.Plan(cfg, a.root)
+    r = write(plan, partial=None)
+    sys.exit(1 if r.failed() else 0)
