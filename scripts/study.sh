@@ -14,8 +14,7 @@
 #   --unlock   only remove the lock a hard stop (kill -9, reboot) left in the results folder
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-cd "$root"
-slurm=0 unlock=0 out="" bin=${MHBS_BIN:-} jobs="" config=workflows/study/config.yaml extra=() sets=()
+slurm=0 unlock=0 out="" bin=${MHBS_BIN:-} jobs="" config=$root/workflows/study/config.yaml extra=() sets=()
 while (($#)); do
   case $1 in
     --slurm) slurm=1 ;;
@@ -31,7 +30,11 @@ while (($#)); do
   shift
 done
 [[ -f $config ]] || { echo "study: no config file '$config'" >&2; exit 2; }
+# Paths given are relative to where the script was called from.
 config=$(realpath "$config")
+[[ -n $out ]] && out=$(realpath -m "$out")
+[[ -n $bin ]] && bin=$(realpath -m "$bin")
+cd "$root"
 
 bash scripts/install_dependencies.sh snakemake python3-matplotlib
 if [[ -z $bin ]]; then
@@ -49,8 +52,6 @@ done
 # One --config: Snakemake keeps only the last one given.
 overrides=("${sets[@]}" bin="$bin" root="$root")
 if [[ -n $out ]]; then
-  mkdir -p "$out"
-  out=$(realpath "$out")
   overrides+=(out="$out")
 else
   out=$(sed -n 's/^out: *\([^ #]*\).*/\1/p' "$config")

@@ -23,13 +23,38 @@ def _load(path):
         return json.load(f)
 
 
-def _tail(path, n=4):
+def _tail(path, n=3):
+    """The lines of a log that say why it failed (the programs prefix them with their name), else its end."""
     try:
         with open(path, errors="replace") as f:
             lines = [ln.rstrip() for ln in f.read().replace("\r", "\n").split("\n") if ln.strip()]
-        return lines[-n:]
     except OSError:
         return []
+    words = ("invalid", "rror", "failed", "cannot", "could not", "refused")
+    why = [ln for ln in lines if any(w in ln for w in words)]
+    return why[:n] if why else lines[-n:]
+
+
+def health(history, confining):
+    """Why a run that exited normally cannot be trusted, or None. Seen at 500 discs and 2 MPa: the
+    specimen escaped through a membrane late in the test and the program still exited 0."""
+    try:
+        with open(history) as f:
+            rows = list(csv.DictReader(f))
+    except OSError:
+        return "no history.csv"
+    for r in rows:
+        try:
+            eps, s3, q, ev = (float(r[k]) for k in ("eps_a", "sigma_3", "q", "eps_v"))
+        except (KeyError, ValueError):
+            return "unreadable history.csv row"
+        if not all(math.isfinite(x) for x in (s3, q, ev)):
+            return f"q or eps_v not finite from eps_a = {100 * eps:.2f} %"
+        if abs(ev) > 0.5:
+            return f"eps_v beyond 50 % from eps_a = {100 * eps:.2f} % (the specimen left its membranes)"
+        if eps > 0.001 and s3 < 0.5 * confining:
+            return f"measured sigma_3 below half the applied from eps_a = {100 * eps:.2f} %"
+    return None
 
 
 def _num(x, spec, scale=1.0):
@@ -55,9 +80,13 @@ class Results:
                 s = "not run"
             self.status[(rule, jid)] = s
         self.summary, self.bands, self.envelope = {}, {}, {}
+        self.suspect = {}  # run id -> why its numbers cannot be trusted
         for rid in plan.runs:
             if self.status[("biaxial", rid)] == "ok":
                 self.summary[rid] = _load(plan.summary(rid))
+                why = health(os.path.join(plan.runs[rid]["dir"], "history.csv"), plan.runs[rid]["s3"])
+                if why:
+                    self.suspect[rid] = why
             if self.status[("localization", rid)] == "ok":
                 self.bands[rid] = _load(plan.bands(rid))
         for eid in plan.envelopes:
@@ -129,7 +158,6 @@ class Writer:
         self.plan, self.res, self.partial = plan, res, partial
         self.figdir = plan.figures_dir()
         self.reldir = os.path.relpath(self.figdir, os.path.dirname(plan.report))
-        os.makedirs(self.figdir, exist_ok=True)
         for old in glob.glob(os.path.join(self.figdir, "*.png")):
             os.remove(old)
         self.md = []
@@ -139,6 +167,7 @@ class Writer:
         self.md.extend(lines)
 
     def fig(self, fig, name, alt):
+        os.makedirs(self.figdir, exist_ok=True)
         fig.savefig(os.path.join(self.figdir, name), dpi=110, bbox_inches="tight")
         self.plt.close(fig)
         self.p(f"![{alt}]({self.reldir}/{name})", "")
@@ -208,6 +237,18 @@ class Writer:
             more = f", and {len(missing) - 12} more" if len(missing) > 12 else ""
             self.p(f"Not run ({len(missing)}): {shown}{more}.", "")
 
+    def checks(self):
+        if not self.res.suspect:
+            return
+        self.p("### Runs that finished but cannot be trusted", "",
+               "These runs exited normally, but their history fails a check of the report (finite q and eps_v, "
+               "eps_v within 50 %, measured sigma_3 at least half the applied). Their numbers are in the tables, "
+               "marked *suspect*; an envelope that uses one is marked too.", "",
+               "| run | why |", "|---|---|")
+        for rid, why in self.res.suspect.items():
+            self.p(f"| `{rid}` | {why} |")
+        self.p("")
+
     def envelopes(self):
         plan, res = self.plan, self.res
         self.p("### Strength envelopes: c and phi against T and against sigma_w", "")
@@ -258,6 +299,8 @@ class Writer:
             if j is None:
                 self.p(f"| {cond} | {s3} | {res.status[('envelope', eid)]} | | | | | |")
                 continue
+            if any(r in res.suspect for r in e["runs"]):
+                cond += " (*suspect* run)"
             self.p(f"| {cond} | {s3} | {_num(j['cohesion_peak'], '.1f', 1e-3)} | {_num(j['phi_peak_deg'], '.1f')} "
                    f"| {_num(j['r2_peak'], '.3f')} | {_num(j['cohesion_residual'], '.1f', 1e-3)} | "
                    f"{_num(j['phi_residual_deg'], '.1f')} | {_num(j['r2_residual'], '.3f')} |")
@@ -426,12 +469,13 @@ class Writer:
             s = res.summary.get(rid)
             t, st = res.band_type(rid)
             broken = sum(s[f"broken_{k}"] for k in MODES) if s else None
-            self.p(f"| `{rid}` | {res.status[('biaxial', rid)]} | {_num(s['peak_q'] if s else None, '.1f', 1e-3)} | "
+            status = "*suspect*" if rid in res.suspect else res.status[("biaxial", rid)]
+            self.p(f"| `{rid}` | {status} | {_num(s['peak_q'] if s else None, '.1f', 1e-3)} | "
                    f"{_num(s['eps_a_at_peak'] if s else None, '.2f', 100)} | "
                    f"{_num(s['residual_q'] if s else None, '.1f', 1e-3)} | {s['bonds_initial'] if s else '-'} | "
                    f"{broken if s else '-'} | {f'{t} at {st}' if t is not None else '-'} |")
             row = {"run": rid, "variant": r["variant"], "T": r["T"], "sigma_w": r["w"], "sigma_3": r["s3"],
-                   "status": res.status[("biaxial", rid)], "band_type": t, "band_state": st}
+                   "status": status, "suspect": res.suspect.get(rid, ""), "band_type": t, "band_state": st}
             if s:
                 row.update({k: s[k] for k in ("peak_q", "eps_a_at_peak", "residual_q", "bonds_initial")})
                 row.update({f"broken_{k}": s[f"broken_{k}"] for k in MODES})
@@ -441,6 +485,7 @@ class Writer:
                 row[f"inclination_deg_{S}"] = b[4] if b else None
             rows.append(row)
         self.p("", f"Machine-readable: `{self.reldir}/runs.csv`.", "")
+        os.makedirs(self.figdir, exist_ok=True)
         keys = []
         for row in rows:
             keys += [k for k in row if k not in keys]
@@ -487,6 +532,7 @@ def write(plan, log=None, partial=False):
     if any(s in ("ok", "failed") for s in res.status.values()):
         w.header()
         w.failures()
+        w.checks()
         w.envelopes()
         w.failure_modes()
         w.band_strain()
