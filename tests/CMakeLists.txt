@@ -4,6 +4,9 @@ include(Catch)
 # Catch2's main is compiled once; every test executable links this object library.
 add_library(mhbs_catch_main OBJECT catch_main.cpp)
 target_link_libraries(mhbs_catch_main PUBLIC Catch2::Catch2)
+# The tests' standard: Catch2 enables its string_view printer by the standard it is compiled at,
+# and clang's default (C++14) would leave the main without what the C++20 tests use.
+target_compile_features(mhbs_catch_main PRIVATE cxx_std_20)
 
 # One test executable per folder under tests/ (tests/<area>/*.cpp -> test_<area>).
 file(GLOB mhbs_test_areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
@@ -21,7 +24,12 @@ foreach(area IN LISTS mhbs_test_areas)
       endif()
       # One OpenMP thread per test process: ctest runs tests side by side, and oversubscribed
       # OpenMP teams spin. Tests of thread counts set them explicitly.
-      catch_discover_tests(test_${area} TEST_PREFIX "${area}: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+      set(area_properties ENVIRONMENT "OMP_NUM_THREADS=1")
+      # Full-size generation takes minutes per test: label `slow` (the sanitizer build skips it).
+      if(area STREQUAL "generation")
+        list(APPEND area_properties LABELS slow TIMEOUT 3600)
+      endif()
+      catch_discover_tests(test_${area} TEST_PREFIX "${area}: " PROPERTIES ${area_properties})
     endif()
   endif()
 endforeach()
@@ -31,6 +39,9 @@ if(TARGET biaxial)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/kill_midway.sh $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/kill_midway)
   add_test(NAME protocol.resume_after_sigkill_is_bit_exact
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/resume_bit_exact.sh $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/resume_bit_exact)
+  # About 30 runs of the program: minutes under the sanitizers, whose build skips `slow`; the
+  # checkpoint reader is still covered there by test_protocol and the fuzz corpus.
+  set_tests_properties(protocol.resume_after_sigkill_is_bit_exact PROPERTIES LABELS slow)
   add_test(NAME protocol.cli_defaults_adapt_and_conflicts_are_refused
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/cli_defaults.sh $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/cli_defaults)
 endif()

@@ -177,8 +177,12 @@ int main(int argc, char** argv) try {
         const auto spec = mhbs::specimen::generate_specimen(settings);
         const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         mhbs::io::write_packing(argv[4], spec.discs);
-        fmt::print(stderr, "scaling: {} discs in {:.1f} s, void ratio {:.4f}, max overlap {:.3g} r_mean, static touching {:.3f}\n",
-                   spec.discs.size(), sec, spec.void_ratio, spec.max_overlap, static_touching(spec.discs));
+        const auto [lo, hi] = std::minmax_element(spec.layer_void_ratios.begin(), spec.layer_void_ratios.end());
+        fmt::print(stderr,
+                   "scaling: {} discs in {:.1f} s ({} steps), void ratio {:.4f}, layers {:.4f} to {:.4f}, "
+                   "max overlap {:.3g} r_mean, static touching {:.3f}\n",
+                   spec.discs.size(), sec, spec.steps, spec.void_ratio, *lo, *hi, spec.max_overlap,
+                   static_touching(spec.discs));
         return 0;
     }
     if (mode == "tile" && argc == 5) {

@@ -44,7 +44,7 @@ struct generation_settings {
     double density_scaling = 100.0; // mass scaling while generating (quasi-static, faster)
     int compaction_steps = 3000;    // steps for the top wall's travel per layer (more if the cap below binds)
     double max_lid_speed = 2.0;     // top wall speed cap while compacting (m/s)
-    int relax_steps = 3000;         // at most this many steps to settle each layer
+    int relax_steps = 3000;         // at most this many steps to settle each layer (for_particles scales it)
     std::uint64_t seed = 1;
     int threads = 0;
 
@@ -64,6 +64,11 @@ struct generation_settings {
         const double area = double(n) * psd.mean_area() * (1.0 + void_ratio);
         s.width = std::sqrt(area / 2.0);
         s.height = 2.0 * s.width;
+        // A layer settles in a time that grows with its height in discs (about sqrt(n) at a fixed
+        // layer count): 3,000 steps settle a 1,500-disc specimen's layers, but left the 24,000-disc
+        // layers unsettled (max overlap 0.095 r_mean, layer void ratios 0.243 to 0.297 on seed 1;
+        // with 12,000 steps 0.0005 r_mean and 0.268 to 0.273, docs/reliability.md).
+        s.relax_steps = int(std::lround(3000.0 * std::max(1.0, std::sqrt(double(n) / 1500.0))));
         return s;
     }
 
