@@ -1,0 +1,11 @@
+# The study workflow (workflows/study/, docs/study.md): its tiny sweep through Snakemake on this
+# machine, one job failing on purpose. The same sweep through a single-node Slurm is run by CI:
+#   bash tests/scripts/study_sweep.sh --slurm <build>/examples <work dir>
+# No .cpp files here: tests/CMakeLists.txt makes a test executable of every folder that has some.
+if(TARGET biaxial AND TARGET localization AND TARGET envelope AND TARGET mh_properties)
+  add_test(NAME study.tiny_sweep_local
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/study_sweep.sh $<TARGET_FILE_DIR:biaxial>
+            ${CMAKE_CURRENT_BINARY_DIR}/tiny_sweep_local)
+  # Snakemake runs two biaxial jobs at a time.
+  set_tests_properties(study.tiny_sweep_local PROPERTIES LABELS study PROCESSORS 2 TIMEOUT 900)
+endif()
