@@ -562,6 +562,7 @@ if __name__ == "__main__":
 
     import yaml
 
+    sys.dont_write_bytecode = True  # no __pycache__ in the source tree
     import study_plan
 
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
