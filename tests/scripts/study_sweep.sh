@@ -12,6 +12,7 @@ slurm=0
 [[ $# == 2 ]] || { sed -n '2,7p' "$0"; exit 2; }
 bin=$(realpath "$1")
 work=$2
+case $(realpath -m "$work") in / | "$root" | "$HOME") echo "study_sweep: refusing to clear $work" >&2; exit 2 ;; esac
 rm -rf "$work"
 mkdir -p "$work"
 work=$(realpath "$work")
