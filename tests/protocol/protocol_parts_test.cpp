@@ -1,11 +1,14 @@
 // The parts the biaxial protocol is made of, each on hand-computed values: the initial-yield rule
-// (state A) and the boundary contract both side-boundary models satisfy.
+// (state A), the boundary contract both side-boundary models satisfy, and the containment check.
 #include <catch2/catch.hpp>
+
+#include <limits>
 
 #include "mhbs/boundary/concepts.hpp"
 #include "mhbs/boundary/flexible_membrane.hpp"
 #include "mhbs/boundary/rigid_walls.hpp"
 #include "mhbs/boundary/servo_walls.hpp"
+#include "mhbs/protocol/biaxial_protocol.hpp"
 #include "mhbs/protocol/initial_yield.hpp"
 
 static_assert(mhbs::boundary::BiaxialBoundary<mhbs::boundary::flexible_membrane>);
@@ -47,4 +50,31 @@ TEST_CASE("initial yield: a row inside the early interval never yields, and a ri
     CHECK_FALSE(straight.add(0.0, 0.0));
     for (int k = 1; k <= 50; ++k) CHECK_FALSE(straight.add(0.0002 * k, 2e8 * 0.0002 * k));
     CHECK_FALSE(straight.found());
+}
+
+TEST_CASE("a row whose specimen left its boundary stops the run and names the row", "[protocol][membrane]") {
+    using mhbs::protocol::detail::check_contained;
+    mhbs::protocol::biaxial_sample m;
+    m.step = 1683772;
+    m.eps_a = 0.1198;
+    m.q = -116572.7;
+    m.sigma_3 = 1.088e6;
+    // The burst run of the study (500 discs, 274 K, 5 MPa, 2 MPa): one row before, held.
+    m.eps_v = 0.023;
+    CHECK_NOTHROW(check_contained(m, 2e6));
+    m.eps_v = -0.5;  // the bound itself is still held
+    CHECK_NOTHROW(check_contained(m, 2e6));
+    m.eps_v = 0.5000001;
+    CHECK_THROWS_AS(check_contained(m, 2e6), mhbs::simulation_error);
+    m.eps_v = 2.5582e25;  // the row that burst
+    CHECK_THROWS_WITH(check_contained(m, 2e6), Catch::Matchers::StartsWith("step 1683772: the specimen left its "
+                                                                           "boundary at eps_a = 11.98 %: volume "
+                                                                           "strain 2.56e+25"));
+    CHECK_THROWS_WITH(check_contained(m, 2e6), Catch::Matchers::Contains("measured sigma_3 = 1.088e+06 Pa against 2e+06 Pa"));
+    m.eps_v = 0.01;
+    m.q = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THROWS_AS(check_contained(m, 2e6), mhbs::simulation_error);
+    m.q = 1e6;
+    m.eps_v = std::numeric_limits<double>::infinity();
+    CHECK_THROWS_AS(check_contained(m, 2e6), mhbs::simulation_error);
 }

@@ -49,6 +49,23 @@ inline mh_properties hydrate_for(const biaxial_settings& s) {
                                           : hydrate_properties<signed_phase>(s.temperature, s.water_pressure, s.rho_star);
 }
 
+/// Largest |eps_v| a biaxial specimen can reach while its boundary holds it: a dense granular
+/// specimen changes volume by a few per cent over a test; 50 % means the boundary let go.
+inline constexpr double contained_volume_strain = 0.5;
+
+/// Stops a run whose specimen is no longer held by its boundary (a membrane that burst and
+/// inflated showed eps_v = 2.6e25 one history row after 0.023, at 11.9 % axial strain), instead
+/// of finishing with numbers nobody should read. The rows so far are kept by the caller.
+inline void check_contained(const biaxial_sample& m, double confining) {
+    if (std::isfinite(m.q) && std::isfinite(m.eps_v) && std::abs(m.eps_v) <= contained_volume_strain) return;
+    throw simulation_error(m.step, fmt::format("the specimen left its boundary at eps_a = {:.4g} %: volume strain "
+                                               "{:.3g} (a held specimen stays within +-{:g}), q = {:.4g} Pa, "
+                                               "measured sigma_3 = {:.4g} Pa against {:.4g} Pa; the rows before "
+                                               "this one are kept",
+                                               100 * m.eps_a, m.eps_v, contained_volume_strain, m.q, m.sigma_3,
+                                               confining));
+}
+
 }  // namespace detail
 
 /// The protocol on one simulation type: `biaxial_test` (membranes) or `rigid_biaxial_test`.
@@ -461,6 +478,7 @@ private:
             const double broken_before = double(prev.broken[0] + prev.broken[1] + prev.broken[2] + prev.broken[3]);
             m.breakage_rate = m.eps_a > prev.eps_a ? (broken_now - broken_before) / (m.eps_a - prev.eps_a) : 0.0;
             m.wall_seconds = detail::clock_seconds() - t_start;
+            detail::check_contained(m, s_.confining);
             res.history.push_back(m);
             if (obs.sample) obs.sample(m, res);
             if (obs.frame && sh.frame_strain > 0 && m.eps_a + 1e-12 >= sh.next_frame) {
