@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The test suite under the sanitizers, as CI runs it after the normal suite:
 #  1. AddressSanitizer + UndefinedBehaviorSanitizer (GCC, -O1): every test but the compile-fail and
-#     consumer ones (they build other targets, not run code) and those labelled `slow` (full-size
-#     generation, the 30-run resume test; their code paths run in the fast tests too);
+#     consumer ones (they build other targets, not run code), those labelled `slow` (full-size
+#     generation, the 30-run resume test; their code paths run in the fast tests too) and the
+#     study workflow's sweep (Snakemake driving the same programs the script tests run);
 #  2. ThreadSanitizer (clang with LLVM's OpenMP and its Archer tool, which tells TSan about OpenMP's
 #     barriers and reductions): the threaded tests, every loop on 2 and 4 threads. Debian's libomp
 #     is not instrumented, so its own locks are ignored (ignore_noninstrumented_modules); a canary
@@ -21,7 +22,7 @@ cmake -S . -B "$asan" -DCMAKE_BUILD_TYPE=Debug -DMHBS_BUILD_BENCHMARKS=OFF \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 cmake --build "$asan" -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$asan" -j"$jobs" --output-on-failure -LE 'compile_fail|slow' -E '^consumer\.'
+  ctest --test-dir "$asan" -j"$jobs" --output-on-failure -LE 'compile_fail|slow|study' -E '^consumer\.'
 
 echo "== ThreadSanitizer"
 omp_lib=/usr/lib/llvm-14/lib

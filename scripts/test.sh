@@ -3,7 +3,8 @@
 # Usage: scripts/test.sh [build-dir]     (default: build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install_dependencies.sh
+# snakemake and matplotlib: the study workflow's sweep (tests/study/) runs in the suite.
+bash scripts/install_dependencies.sh snakemake python3-matplotlib
 build=${1:-build}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j"$(nproc)"

@@ -49,6 +49,7 @@ endif()
 add_subdirectory(compile_fail)
 add_subdirectory(fuzz)
 add_subdirectory(consumer)
+add_subdirectory(study)
 
 # The include layering of include/mhbs/ (docs/architecture.md): the real tree holds it, and a
 # fixture with one upward include is refused with the include named.
