@@ -53,8 +53,8 @@ inline mh_properties hydrate_for(const biaxial_settings& s) {
 /// specimen changes volume by a few per cent over a test; 50 % means the boundary let go.
 inline constexpr double contained_volume_strain = 0.5;
 
-/// Stops a run whose specimen is no longer held by its boundary (a membrane that burst and
-/// inflated took eps_v from 0.024 to 0.64 within 0.05 % of axial strain, and to 2.6e25 by 12 %), instead
+/// Stops a run whose specimen is no longer held by its boundary (a specimen that left through its
+/// membrane took eps_v from 0.024 to 0.64 within 0.05 % of axial strain, and to 2.6e25 by 12 %), instead
 /// of finishing with numbers nobody should read. The rows so far are kept by the caller.
 inline void check_contained(const biaxial_sample& m, double confining) {
     if (std::isfinite(m.q) && std::isfinite(m.eps_v) && std::abs(m.eps_v) <= contained_volume_strain) return;
