@@ -405,7 +405,7 @@ class Writer:
         pressures = [lo + (hi - lo) * k / 120 for k in range(121)]
         curve = equilibrium_curve(plan, pressures)
         names = [v["name"] for v in plan.variants]
-        fig, axes = self.plt.subplots(1, len(names), figsize=(6.2 * len(names), 4.8), squeeze=False)
+        fig, axes = self.plt.subplots(1, len(names), figsize=(8.4 * len(names), 4.8), squeeze=False)
         markers = {0: ("o", "white"), 1: ("s", "tab:red"), 2: ("D", "tab:blue"), 3: ("^", "tab:green")}
         for a, vname in zip(axes[0], names):
             xs = [r["T"] for r in runs]
@@ -438,7 +438,8 @@ class Writer:
             a.set_title(f"sigma_3' = {s3 / 1e3:g} kPa{self.vlabel(vname)}", fontsize=10)
             a.set_xlim(x0, x1)
             a.set_ylim(lo / 1e6, hi / 1e6)
-            a.legend(fontsize=7, loc="best")
+            # Outside the axes: inside, it covered the points near the equilibrium line.
+            a.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
         fig.tight_layout()
         self.fig(fig, "band_map.png", "band type in the (T, sigma_w) plane with the equilibrium line")
         if not curve:
