@@ -39,7 +39,7 @@ if(TARGET biaxial)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/kill_midway.sh $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/kill_midway)
   add_test(NAME protocol.resume_after_sigkill_is_bit_exact
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/resume_bit_exact.sh $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/resume_bit_exact)
-  # About 30 runs of the program: minutes under the sanitizers, whose build skips `slow`; the
+  # Many runs of the program: minutes under the sanitizers, whose build skips `slow`; the
   # checkpoint reader is still covered there by test_protocol and the fuzz corpus.
   set_tests_properties(protocol.resume_after_sigkill_is_bit_exact PROPERTIES LABELS slow)
   add_test(NAME protocol.cli_defaults_adapt_and_conflicts_are_refused
