@@ -2,7 +2,7 @@
 # The test suite under the sanitizers, as CI runs it after the normal suite:
 #  1. AddressSanitizer + UndefinedBehaviorSanitizer (GCC, -O1): every test but the compile-fail and
 #     consumer ones (they build other targets, not run code), those labelled `slow` (full-size
-#     generation, the 30-run resume test; their code paths run in the fast tests too) and the
+#     generation, the resume test; their code paths run in the fast tests too) and the
 #     study workflow's sweep (Snakemake driving the same programs the script tests run);
 #  2. ThreadSanitizer (clang with LLVM's OpenMP and its Archer tool, which tells TSan about OpenMP's
 #     barriers and reductions): the threaded tests, every loop on 2 and 4 threads. Debian's libomp
