@@ -71,3 +71,43 @@ TEST_CASE("a membrane under a known pressure: forces and the first step by hand"
     CHECK(left.x[20] - x0 == Approx(5000.0 * dt / mass * dt).epsilon(1e-9));
     CHECK(right.vx[20] == Approx(-5000.0 * dt / mass).epsilon(1e-12));
 }
+
+TEST_CASE("a chain disc pushed past a platen line is held by the platen, and the platen feels it",
+          "[protocol][membrane]") {
+    // Found on two 1,500-disc runs at 1 MPa: a chain crowded by 13.6 % axial strain sagged below the
+    // bottom platen and the specimen left through the corner. Box 0.1 x 0.2 m, no pressure, so only
+    // the chain-platen contact acts: disc 1 of the left chain (interior) moved 0.4 mm below the
+    // bottom line gets k d = 6e8 N/m x 4e-4 m = 2.4e5 N upward, and the bottom platen reads the same
+    // 2.4e5 N more compression. Disc 33 of the right chain (interior, one below the top end) moved
+    // 0.1 mm above the top line gets 6e4 N downward, and the top platen reads 6e4 N.
+    mhbs::boundary::membrane_settings s;
+    s.confining = 0;
+    mhbs::boundary::flexible_membrane m(s, 0.0, 0.0, 0.1, 0.2);
+    mhbs::particle_store<double> p;
+    p.add(0.05, 0.1, 3e-3, 2600);  // one specimen disc, far from both chains
+    m.rebuild(p, 1e-3);
+    m.apply(p);
+    const double bottom_at_rest = m.bottom_load(), top_at_rest = m.top_load();
+    CHECK(std::abs(bottom_at_rest) < 1e-9);
+    auto& left = m.chains()[0];
+    auto& right = m.chains()[1];
+    const std::size_t n = right.x.size();
+    REQUIRE(n == 35);  // ceil(0.2 / 0.006) + 1
+    left.y[1] = -4e-4;
+    right.y[n - 2] = 0.2 + 1e-4;
+    m.rebuild(p, 1e-3);
+    m.apply(p);
+    // The chain's own springs (6e6 N/m, tension only, rest length l = 0.2 / 34 = 5.88235 mm): the
+    // link to the end disc is now shorter than l (slack); the link to the other neighbour, 2 l away
+    // at rest, is now 2 l + 0.4 mm (resp. 0.1 mm) long, stretched by l + 0.4 mm: 6e6 x 6.28235e-3 =
+    // 37694.1 N pulling disc 1 up, and 6e6 x 5.98235e-3 = 35894.1 N pulling disc 33 down. They are
+    // internal to the chain, so the platens read the contact alone.
+    const double l = 0.2 / 34;
+    CHECK(left.fy[1] == Approx(2.4e5 + 6e6 * (l + 4e-4)).epsilon(1e-9));
+    CHECK(left.fy[1] == Approx(277694.1).epsilon(1e-6));
+    CHECK(right.fy[n - 2] == Approx(-6e4 - 6e6 * (l + 1e-4)).epsilon(1e-9));
+    CHECK(m.bottom_load() - bottom_at_rest == Approx(2.4e5).epsilon(1e-9));
+    CHECK(m.top_load() - top_at_rest == Approx(6e4).epsilon(1e-9));
+    // Disc 2, inside the platens, feels only the stretched spring to disc 1, downward.
+    CHECK(left.fy[2] == Approx(-6e6 * (l + 4e-4)).epsilon(1e-9));
+}

@@ -9,7 +9,11 @@
 // chain discs are tied by soft tension-only springs (no compression, no bending), so the chain
 // stays closed against escaping discs yet adds next to no stiffness. Chain discs do not touch each
 // other; they touch specimen discs through the normal contact law, frictionless. Chain ends sit
-// on the platen lines: they follow the platens vertically and are free horizontally.
+// on the platen lines: they follow the platens vertically and are free horizontally. The other
+// chain discs cannot cross a platen line: a chain crowded by axial strain otherwise sagged below
+// the bottom platen and opened a hole at the corner that the specimen left through (two 1,500-disc
+// runs at 1 MPa, 13.6 % strain). That contact is frictionless with the chain-specimen stiffness,
+// and its reaction is part of the platen's load.
 //
 // Chain discs are integrated here (translation only, local damping), not in the particle store:
 // they take no part in bonds, friction or neighbour search of the specimen.
@@ -295,6 +299,7 @@ public:
             c.fx[e.a] -= f * dx;
             c.fy[e.a] -= f * dy;
         }
+        std::array<double, 2> on_platens{};  // what the interior chain discs push on each platen
         for (int side = 0; side < 2; ++side) {
             chain& c = chains_[side];
             for (std::size_t k = 0; k < c.x.size(); ++k) {
@@ -303,8 +308,19 @@ public:
                 c.fx[k] += f[0] + sx;
                 c.fy[k] += f[1] + sy;
             }
+            for (std::size_t k = 1; k + 1 < c.x.size(); ++k) {
+                const double below = bottom() - c.y[k], above = c.y[k] - top();
+                if (below > 0) {
+                    c.fy[k] += s_.contact_stiffness * below;
+                    on_platens[0] -= s_.contact_stiffness * below;
+                } else if (above > 0) {
+                    c.fy[k] -= s_.contact_stiffness * above;
+                    on_platens[1] += s_.contact_stiffness * above;
+                }
+            }
         }
-        end_load_ = {chains_[0].fy.front() + chains_[1].fy.front(), chains_[0].fy.back() + chains_[1].fy.back()};
+        end_load_ = {chains_[0].fy.front() + chains_[1].fy.front() + on_platens[0],
+                     chains_[0].fy.back() + chains_[1].fy.back() + on_platens[1]};
     }
 
     template <class S>
@@ -333,7 +349,8 @@ public:
         }
         for (int side = 0; side < 2; ++side)
             for (std::size_t k = 0; k < chains_[side].x.size(); ++k) {
-                const double kt = std::max(1, touching[side][k]) * s_.contact_stiffness + 2 * s_.spring_stiffness;
+                // + 1: a platen, which an interior disc may touch at any time
+                const double kt = (touching[side][k] + 1) * s_.contact_stiffness + 2 * s_.spring_stiffness;
                 const double dt = std::sqrt(mass_ / kt);
                 if (dt < best.dt) best = {dt, k, kt, false, true};
             }
@@ -387,7 +404,7 @@ private:
     double mass_ = 1;
     double chain_moved_ = 0;
     std::array<double, 2> lateral_load_{};
-    std::array<double, 2> end_load_{};  // net vertical force on the bottom / top end discs
+    std::array<double, 2> end_load_{};  // chain's vertical push on the bottom / top platen: end discs and contacts
 
     /// Unit inward normal at chain disc k: the segment k-1 -> k+1 turned towards the specimen.
     [[nodiscard]] std::array<double, 2> inward_normal(int side, std::size_t k) const noexcept {
