@@ -71,7 +71,7 @@ std::uint64_t biaxial_run_hash(int threads) {
 
 /// 3,000 bonded discs, every loop on the whole team (parallel_min_items 0), 1,500 steps with
 /// random velocities: the particle state and the failure counts.
-std::uint64_t bonded_scene_hash(int threads) {
+std::uint64_t bonded_scene_hash(int threads, std::vector<mhbs::contact::bond_event>* events = nullptr) {
     using scene = mhbs::mh_bonded_scene<double>;
     const auto discs = engine_test::random_packing(3000, 3e-3, 4.45e-3, 99);
     scene::settings s;
@@ -94,6 +94,7 @@ std::uint64_t bonded_scene_hash(int threads) {
     h.add(mhbs::state_hash(p));
     for (auto b : sim.bonds().broken) h.add(b);
     h.add(sim.intact_bonds());
+    if (events) *events = sim.bonds().events;
     return h.h;
 }
 
@@ -117,4 +118,23 @@ TEST_CASE("golden: a bonded scene with every loop threaded has its recorded hash
     CHECK(bonded_scene_hash(4) == one);
     if (golden_build) CHECK(one == 0xb1f1393b30c3d1b8ull);
     else WARN("not the project's Release flags on x86-64 with FMA: the recorded hash does not apply; only the thread counts are compared");
+}
+
+TEST_CASE("the bond log lists the same failures in the same order with 1, 2 and 4 threads", "[protocol][golden]") {
+    // Each force block counts its failures and only blocks with one are scanned, in block order,
+    // so the log must equal the 1-thread log event by event (pair, mode, step).
+    std::vector<mhbs::contact::bond_event> one, two, four;
+    bonded_scene_hash(1, &one);
+    bonded_scene_hash(2, &two);
+    bonded_scene_hash(4, &four);
+    REQUIRE(one.size() > 10);  // the scene breaks bonds (its hash covers their counts)
+    for (const auto* other : {&two, &four}) {
+        REQUIRE(other->size() == one.size());
+        for (std::size_t k = 0; k < one.size(); ++k) {
+            CHECK((*other)[k].i == one[k].i);
+            CHECK((*other)[k].j == one[k].j);
+            CHECK((*other)[k].mode == one[k].mode);
+            CHECK((*other)[k].step == one[k].step);
+        }
+    }
 }

@@ -1,5 +1,5 @@
 // Cold record of bond failures: which pair broke, how, when. The hydrate bond's failure-log
-// policy: filled by a serial scan after the force loop (in contact order, so deterministic).
+// policy: filled after the force loop, in contact order (deterministic), from the blocks with a failure.
 #pragma once
 
 #include <array>

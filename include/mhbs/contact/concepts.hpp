@@ -47,7 +47,8 @@ concept BondPart = requires(const typename B::parameters& p) {
     { B::stiffness(p, ch, std::size_t{}) } -> std::same_as<contact_stiffness>;
     { B::reach(p) } -> std::convertible_to<double>;
     { B::form(p, k, h, std::size_t{}) } -> std::convertible_to<bool>;
-    { B::log_failures(log, h, ij, ij, std::size_t{}, std::int64_t{}, 0.0) };
+    { B::log_failures(log, h, ij, ij, std::size_t{}, std::size_t{}, std::int64_t{}, 0.0) };
+    { B::count_failed(ch, std::size_t{}, std::size_t{}) } -> std::convertible_to<std::size_t>;
     { B::count_intact(ch, std::size_t{}) } -> std::convertible_to<std::size_t>;
     { B::view_of(ch, std::size_t{}) };
     { log.tag } -> std::convertible_to<double>;
@@ -80,7 +81,8 @@ concept ContactLaw = requires(const typename L::parameters& p, const contact_kin
                                 double* const* h, const double* const* ch, typename L::failure_log& log,
                                 const std::uint32_t* ij, std::size_t c) {
     { L::form(p, k, h, c) } -> std::convertible_to<bool>;
-    { L::log_failures(log, h, ij, ij, c, std::int64_t{}, 0.0) };
+    { L::log_failures(log, h, ij, ij, c, c, std::int64_t{}, 0.0) };
+    { L::count_failed(ch, c, c) } -> std::convertible_to<std::size_t>;
     { L::count_intact(ch, c) } -> std::convertible_to<std::size_t>;
     { L::bond_at(ch, c) };
     { log.tag } -> std::convertible_to<double>;

@@ -150,10 +150,17 @@ struct contact_law {
 
     template <class S>
     static void log_failures(failure_log& log, S* const* h, const std::uint32_t* i, const std::uint32_t* j,
-                             std::size_t rows, std::int64_t step, double time)
+                             std::size_t begin, std::size_t end, std::int64_t step, double time)
         requires(has_bond)
     {
-        Bond::log_failures(log, h + bond_offset, i, j, rows, step, time);
+        Bond::log_failures(log, h + bond_offset, i, j, begin, end, step, time);
+    }
+
+    template <class S>
+    static std::size_t count_failed(const S* const* h, std::size_t begin, std::size_t end) noexcept
+        requires(has_bond)
+    {
+        return Bond::count_failed(h + bond_offset, begin, end);
     }
 
     template <class S>

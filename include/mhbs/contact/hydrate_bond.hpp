@@ -291,13 +291,24 @@ struct hydrate_bond {
     /// Moves this step's failures into the log, in row order (deterministic), and clears their mark.
     template <class S>
     static void log_failures(failure_log& log, S* const* h, const std::uint32_t* i, const std::uint32_t* j,
-                             std::size_t rows, std::int64_t step, double time) {
+                             std::size_t begin, std::size_t end, std::int64_t step, double time) {
         S* ev = h[event];
-        for (std::size_t k = 0; k < rows; ++k) {
+        for (std::size_t k = begin; k < end; ++k) {
             if (!(ev[k] == code_value<S>(bond_step_event::failed))) continue;
             ev[k] = code_value<S>(bond_step_event::none);
             log.record(i[k], j[k], code_of<bond_failure>(h[mode][k]), step, time);
         }
+    }
+
+    /// Bonds of rows [begin, end) that failed this step, counted branch-free (it vectorises), so a
+    /// step without a failure skips the logging scan.
+    template <class S>
+    [[nodiscard]] static std::size_t count_failed(const S* const* h, std::size_t begin, std::size_t end) noexcept {
+        const S* ev = h[event];
+        const S failed = code_value<S>(bond_step_event::failed);
+        std::size_t n = 0;
+        for (std::size_t k = begin; k < end; ++k) n += ev[k] == failed;
+        return n;
     }
 
     /// A bond row as typed values, for measurement and output.

@@ -105,9 +105,7 @@ public:
         const thread_scope threads(settings_.threads);
         if (needs_rebuild()) rebuild();
         compute_contact_forces();
-        if constexpr (contact_law::has_bond)
-            contact_law::log_failures(bonds_, contacts_.history_columns().data(), contacts_.i.data(), contacts_.j.data(),
-                                      contacts_.size(), steps_, time_);
+        if constexpr (contact_law::has_bond) log_failures();
         gather_forces();
         boundary_.apply(particles_);
         const auto report = integrate();
@@ -261,6 +259,10 @@ private:
     bool force_rebuild_ = false;
     bool bonds_formed_ = false;
     [[no_unique_address]] typename contact_law::failure_log bonds_;
+    // Bond failures per force block in the current step (scratch, not state); nothing without bonds.
+    struct no_block_counts {};
+    [[no_unique_address]] std::conditional_t<contact_law::has_bond, std::vector<std::size_t>, no_block_counts>
+        failed_in_block_;
 
     static void validate_discs(const packing& d) {
         if (d.x.size() != d.r.size() || d.y.size() != d.r.size())
@@ -302,11 +304,30 @@ private:
     void compute_contact_forces() {
         const std::size_t n = contacts_.size();
         const int blocks = n >= settings_.parallel_min_items ? max_threads() : 1;
+        if constexpr (contact_law::has_bond) failed_in_block_.assign(std::size_t(blocks), 0);
         // Parallel over fixed blocks; each block is one plain vectorisable loop (an OpenMP-outlined
         // loop reads its shared pointers through a struct and does not vectorise).
 MHBS_OMP(omp parallel for schedule(static, 1) if (blocks > 1))
-        for (int b = 0; b < blocks; ++b)
-            force_block(n * std::size_t(b) / std::size_t(blocks), n * std::size_t(b + 1) / std::size_t(blocks));
+        for (int b = 0; b < blocks; ++b) {
+            const std::size_t begin = n * std::size_t(b) / std::size_t(blocks);
+            const std::size_t end = n * std::size_t(b + 1) / std::size_t(blocks);
+            force_block(begin, end);
+            // Counted here, in parallel and while the block's rows are in cache: the serial log
+            // scan over every row was 4 % of a 1-thread bonded step (24,000 discs), all of it
+            // outside the parallel part.
+            if constexpr (contact_law::has_bond)
+                failed_in_block_[std::size_t(b)] = contact_law::count_failed(
+                    std::as_const(contacts_).history_columns().data(), begin, end);
+        }
+    }
+
+    /// Failures into the bond log, serially in row order (deterministic), over the blocks that had any.
+    void log_failures() {
+        const std::size_t n = contacts_.size(), blocks = failed_in_block_.size();
+        for (std::size_t b = 0; b < blocks; ++b)
+            if (failed_in_block_[b] > 0)
+                contact_law::log_failures(bonds_, contacts_.history_columns().data(), contacts_.i.data(),
+                                          contacts_.j.data(), n * b / blocks, n * (b + 1) / blocks, steps_, time_);
     }
 
     void force_block(std::size_t begin, std::size_t end) {
