@@ -28,6 +28,9 @@ map:                         # band-type map: every (T, sigma_w) pair at one con
   confining: 1.0e+6
   temperatures: [274, 278, 283]
   water_pressures: [5.0e+6, 1.0e+7, 2.0e+7]
+  beyond_equilibrium_policies:   # named option sets: the map points with T > T_eq(sigma_w) (mh_properties) are
+    # run again under each, as a variant of their own (the phase policies differ only beyond the line)
+    signed: {phase: signed, post-failure: stiff_debris, thickness: bridge, bond-order: consolidate_then_bond}
 runs: []                     # single extra runs: {temperature, water_pressure, confining, why}
 band_state: E                # the state whose band type classifies a run (the latest one if not reached)
 band_states: CDE             # states whose band thickness and inclination are reported

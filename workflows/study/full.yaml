@@ -31,6 +31,8 @@ map:
   confining: 1.0e+6
   temperatures: [274, 276, 278, 280, 283, 286]
   water_pressures: [5.0e+6, 1.0e+7, 1.5e+7, 2.0e+7]
+  beyond_equilibrium_policies:   # the points beyond T_eq again under these (the phase policies differ only there)
+    signed: {phase: signed, post-failure: stiff_debris, thickness: bridge, bond-order: consolidate_then_bond}
 runs: []
 band_state: E
 band_states: CDE

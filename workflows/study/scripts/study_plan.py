@@ -5,9 +5,21 @@ to expect, so that a missing one is reported rather than skipped). Standard libr
 Snakefile is parsed again inside every cluster job.
 """
 import itertools
+import json
 import os
 import re
 import subprocess
+
+def equilibrium_temperature(bin_dir, water_pressure):
+    """T_eq(sigma_w) of Eq. 12 from the project's own mh_properties (docs/hydrate.md)."""
+    prog = os.path.join(bin_dir, "mh_properties")
+    try:
+        r = subprocess.run([prog, "--temperature", "280", "--water-pressure", f"{water_pressure:.10g}", "--json"],
+                           capture_output=True, text=True, check=True)
+    except (OSError, subprocess.CalledProcessError) as e:
+        raise RuntimeError(f"study: the map's beyond_equilibrium_policies need {prog} to find T_eq: {e}") from e
+    return float(json.loads(r.stdout)["T_eq"])
+
 
 # Rules and the files they leave; the report classifies each job by these.
 RULES = ("biaxial", "localization", "envelope")
@@ -98,7 +110,25 @@ class Plan:
         env = c.get("envelopes") or {}
         confining = [num(s) for s in env.get("confining", [])]
         mp = c.get("map") or {}
+        # Map points beyond the equilibrium line, again under other policies (e.g. the signed phase
+        # policy, under which no hydrate bonds there): only there do the phase policies differ.
+        beyond = []
+        for v in list(self.variants):
+            for pname, popts in (mp.get("beyond_equilibrium_policies") or {}).items():
+                extra = dict(v, name=re.sub(r"-[^-]+$", f"-{pname}", v["name"]), policy=pname, map_only=True,
+                             options={**{k: x for k, x in v["options"].items()
+                                         if k in ("particles", "seed", "strain-rate", "max-strain")},
+                                      **{str(k): str(x) for k, x in (popts or {}).items()}})
+                beyond.append(extra)
+        for v in beyond:
+            for T in mp.get("temperatures", []):
+                for w in mp.get("water_pressures", []):
+                    if num(T) > equilibrium_temperature(self.bin, num(w)):
+                        self._run(v, T, w, mp.get("confining", 1e6), "map")
+        self.variants += beyond
         for v in self.variants:
+            if v.get("map_only"):
+                continue
             for T, w in env.get("conditions", []):
                 runs = [self._run(v, T, w, s3, "envelope") for s3 in confining]
                 eid = f"{v['name']}/T{fmt(T)}K-w{mpa(w)}MPa"

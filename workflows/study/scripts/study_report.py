@@ -10,6 +10,7 @@ import glob
 import json
 import math
 import os
+import re
 import subprocess
 
 MODES = ("tension", "compression", "shear_tension", "shear_compression")
@@ -105,7 +106,10 @@ class Results:
         if not b:
             return None
         avg = b.get("since_O", {}).get("average", {})
-        b1 = avg.get("band_1", {})
+        # The band most criteria found (the first on a tie): the first band of the average may be
+        # one criterion's alone, e.g. a breakage zone along a platen at 1 degree (280 K / 10 MPa, D).
+        bands = [avg[k] for k in sorted((k for k in avg if re.fullmatch(r"band_\d+", k)), key=lambda k: int(k[5:]))]
+        b1 = max(bands, key=lambda x: x.get("criteria", 0), default={})
         return (b.get("eps_a"), avg.get("type"), avg.get("band_count", 0), b1.get("thickness_d50"),
                 b1.get("inclination_deg"))
 
@@ -120,17 +124,12 @@ class Results:
 
 
 def equilibrium_curve(plan, pressures):
-    """T_eq(sigma_w) from the project's own mh_properties (docs/hydrate.md, Eq. 12)."""
-    prog = os.path.join(plan.bin, "mh_properties")
-    out = []
-    for p in pressures:
-        try:
-            r = subprocess.run([prog, "--temperature", "280", "--water-pressure", f"{p:.10g}", "--json"],
-                               capture_output=True, text=True, check=True)
-            out.append(json.loads(r.stdout)["T_eq"])
-        except (OSError, subprocess.CalledProcessError, ValueError, KeyError):
-            return None
-    return out
+    """T_eq(sigma_w) from the project's own mh_properties (docs/hydrate.md, Eq. 12); None without it."""
+    import study_plan  # already loaded by the Snakefile or by __main__ below
+    try:
+        return [study_plan.equilibrium_temperature(plan.bin, p) for p in pressures]
+    except (RuntimeError, ValueError, KeyError):
+        return None
 
 
 def margin(plan, T, w):
@@ -351,8 +350,9 @@ class Writer:
             self.p("No analysed run.", "")
             return
         if s3_map is not None:
-            self.p(f"Runs at sigma_3' = {float(s3_map) / 1e3:g} kPa; the band is the first band of the average of the "
-                   "four criteria, deformation since O (`localization`, docs/analysis.md).", "")
+            self.p(f"Runs at sigma_3' = {float(s3_map) / 1e3:g} kPa; the band is the band of the four criteria's average "
+                   "(`localization`, deformation since O, docs/analysis.md) that the most criteria found, the first "
+                   "one on a tie.", "")
         fig, ax = self.plt.subplots(1, 2, figsize=(11, 4.2))
         rows = []
         for r in sorted(rids, key=lambda r: (plan.runs[r]["T"], plan.runs[r]["w"])):
@@ -444,8 +444,10 @@ class Writer:
         self.fig(fig, "band_map.png", "band type in the (T, sigma_w) plane with the equilibrium line")
         if not curve:
             self.p("(The equilibrium line is missing: `mh_properties` was not found next to the other programs.)", "")
-        self.p("| T (K) | sigma_w (MPa) | T - T_eq (K) | band type | at state | bands | peak q (kPa) | run |",
-               "|---|---|---|---|---|---|---|---|")
+        policy_col = self.multi
+        self.p("| T (K) | sigma_w (MPa) | T - T_eq (K) |" + (" variant |" if policy_col else "")
+               + " band type | at state | bands | peak q (kPa) | run |",
+               "|---|---|---|" + ("---|" if policy_col else "") + "---|---|---|---|---|")
         for r in sorted(runs, key=lambda r: (r["variant"], r["w"], r["T"])):
             t, st = res.band_type(r["id"])
             b = res.band(r["id"], st) if st else None
@@ -454,11 +456,19 @@ class Writer:
             status = res.status[("biaxial", r["id"])]
             if status == "ok" and t is None:
                 status = f"localization {res.status[('localization', r['id'])]}"
-            self.p(f"| {r['T']:g} | {r['w'] / 1e6:g} | {_num(mg, '+.2f')} | {BAND_TYPES.get(t, '-') if t is not None else '-'} "
+            self.p(f"| {r['T']:g} | {r['w'] / 1e6:g} | {_num(mg, '+.2f')} |"
+                   + (f" `{r['variant']}` |" if policy_col else "")
+                   + f" {BAND_TYPES.get(t, '-') if t is not None else '-'} "
                    f"| {st or '-'} | {b[2] if b else '-'} | {_num(s['peak_q'] if s else None, '.1f', 1e-3)} "
                    f"| {'ok' if t is not None else status} |")
-        self.p("", "T - T_eq > 0: beyond equilibrium; under the `paper` phase policy the bonds there still carry "
-               "load (docs/hydrate.md).", "")
+        note = ("T - T_eq > 0: beyond equilibrium; under the `paper` phase policy the bonds there still carry "
+                "load (docs/hydrate.md).")
+        if any(v.get("map_only") for v in plan.variants):
+            note += (" The map-only variants (" + ", ".join(f"`{v['name']}`" for v in plan.variants if v.get("map_only"))
+                     + ") run those points again under another policy; under `--phase signed` no bond forms "
+                     "beyond the line, so such a run is the host sand's response and the same at every "
+                     "(T, sigma_w) of the same specimen.")
+        self.p("", note, "")
 
     def runs_table(self):
         plan, res = self.plan, self.res
