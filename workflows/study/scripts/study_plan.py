@@ -4,12 +4,14 @@ Shared by the Snakefile (which jobs exist, their paths and options) and the repo
 to expect, so that a missing one is reported rather than skipped). Standard library only: the
 Snakefile is parsed again inside every cluster job.
 """
+import functools
 import itertools
 import json
 import os
 import re
 import subprocess
 
+@functools.lru_cache(maxsize=None)
 def equilibrium_temperature(bin_dir, water_pressure):
     """T_eq(sigma_w) of Eq. 12 from the project's own mh_properties (docs/hydrate.md)."""
     prog = os.path.join(bin_dir, "mh_properties")
