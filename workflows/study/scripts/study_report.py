@@ -325,7 +325,11 @@ class Writer:
                 frac.append(100 * s[f"broken_{m}"] / total if total else 0)
             a.barh(range(len(rids)), frac, left=left, label=ml)
             left = [x + y for x, y in zip(left, frac)]
-        a.set_yticks(range(len(rids)), labels, fontsize=8)
+        # An empty bar means no bond broke: say whether any had formed.
+        ticks = [lab + (" - no bond formed" if res.summary[r]["bonds_initial"] == 0 else
+                        " - none broken" if not sum(res.summary[r][f"broken_{k}"] for k in MODES) else "")
+                 for r, lab in zip(rids, labels)]
+        a.set_yticks(range(len(rids)), ticks, fontsize=8)
         a.invert_yaxis()
         a.set_xlabel("share of the broken bonds (%)")
         a.set_xlim(0, 100)
