@@ -7,7 +7,8 @@
 #
 # Knobs (environment): BIN (build/examples), OUT (results/full_size), PARTICLES (24000), SEED (1),
 # THREADS (1 per run: the runs of several rates go side by side, one core each), MAX_STRAIN (0.10),
-# CHECKPOINT (0.01 of axial strain between checkpoints).
+# CHECKPOINT (0.01 of axial strain between checkpoints), CONSOLIDATION_RATE (0.125 1/s for every
+# rate, so the halving check compares one specimen).
 #
 # Each rate runs `biaxial --particles N --seed S --strain-rate RATE --max-strain 0.10
 # --checkpoint-every 0.01 --out OUT/nN_seedS_rRATE` (the calibrated defaults otherwise), with its
@@ -27,6 +28,9 @@ SEED=${SEED:-1}
 THREADS=${THREADS:-1}
 MAX_STRAIN=${MAX_STRAIN:-0.10}
 CHECKPOINT=${CHECKPOINT:-0.01}
+# One consolidated specimen for every rate (biaxial's default is twice --strain-rate, which gives
+# each rate its own specimen): twice the fastest rate the issue uses.
+CONSOLIDATION_RATE=${CONSOLIDATION_RATE:-0.125}
 [ $# -ge 1 ] || { sed -n '2,8p' "$0"; exit 2; }
 mkdir -p "$OUT"
 dir_of() { echo "$OUT/n${PARTICLES}_seed${SEED}_r$1"; }
@@ -43,7 +47,8 @@ if [ -z "${REPORT_ONLY:-}" ]; then
             echo "== starting $d (log $d.log)"
             ( /usr/bin/time -f "process wall %e s, max RSS %M kB" "$BIN/biaxial" --particles "$PARTICLES" --seed "$SEED" \
                   --temperature 274 --water-pressure 1e7 --confining 1e6 --strain-rate "$rate" \
-                  --max-strain "$MAX_STRAIN" --checkpoint-every "$CHECKPOINT" --threads "$THREADS" --out "$d" \
+                  --max-strain "$MAX_STRAIN" --consolidation-rate "$CONSOLIDATION_RATE" \
+                  --checkpoint-every "$CHECKPOINT" --threads "$THREADS" --out "$d" \
                   >"$d.log" 2>&1 ) &
         else
             echo "== $d is complete"
