@@ -301,6 +301,11 @@ private:
                                                    p.w[i], p.w[j], scalar(dt_));
     }
 
+    /// First item of block b when n items are split into `blocks` fixed blocks (b = blocks: n).
+    [[nodiscard]] static std::size_t block_edge(std::size_t n, int b, int blocks) noexcept {
+        return n * std::size_t(b) / std::size_t(blocks);
+    }
+
     void compute_contact_forces() {
         const std::size_t n = contacts_.size();
         const int blocks = n >= settings_.parallel_min_items ? max_threads() : 1;
@@ -309,12 +314,11 @@ private:
         // loop reads its shared pointers through a struct and does not vectorise).
 MHBS_OMP(omp parallel for schedule(static, 1) if (blocks > 1))
         for (int b = 0; b < blocks; ++b) {
-            const std::size_t begin = n * std::size_t(b) / std::size_t(blocks);
-            const std::size_t end = n * std::size_t(b + 1) / std::size_t(blocks);
+            const std::size_t begin = block_edge(n, b, blocks), end = block_edge(n, b + 1, blocks);
             force_block(begin, end);
             // Counted here, in parallel and while the block's rows are in cache: the serial log
-            // scan over every row was 4 % of a 1-thread bonded step (24,000 discs), all of it
-            // outside the parallel part.
+            // scan over every row was 4-5 % of a 1-thread bonded step (24,000 discs, perf), all of
+            // it outside the parallel part.
             if constexpr (contact_law::has_bond)
                 failed_in_block_[std::size_t(b)] = contact_law::count_failed(
                     std::as_const(contacts_).history_columns().data(), begin, end);
@@ -323,11 +327,13 @@ MHBS_OMP(omp parallel for schedule(static, 1) if (blocks > 1))
 
     /// Failures into the bond log, serially in row order (deterministic), over the blocks that had any.
     void log_failures() {
-        const std::size_t n = contacts_.size(), blocks = failed_in_block_.size();
-        for (std::size_t b = 0; b < blocks; ++b)
-            if (failed_in_block_[b] > 0)
+        const std::size_t n = contacts_.size();
+        const int blocks = int(failed_in_block_.size());
+        for (int b = 0; b < blocks; ++b)
+            if (failed_in_block_[std::size_t(b)] > 0)
                 contact_law::log_failures(bonds_, contacts_.history_columns().data(), contacts_.i.data(),
-                                          contacts_.j.data(), n * b / blocks, n * (b + 1) / blocks, steps_, time_);
+                                          contacts_.j.data(), block_edge(n, b, blocks), block_edge(n, b + 1, blocks),
+                                          steps_, time_);
     }
 
     void force_block(std::size_t begin, std::size_t end) {
@@ -418,8 +424,7 @@ MHBS_OMP(omp parallel for schedule(static) if (n >= settings_.parallel_min_items
         const int blocks = max_threads();
 MHBS_OMP(omp parallel for schedule(static, 1) reduction(max : fastest2) reduction(+ : probe) if (n >= settings_.parallel_min_items))
         for (int b = 0; b < blocks; ++b) {
-            const std::size_t lo = n * std::size_t(b) / std::size_t(blocks);
-            const std::size_t hi = n * std::size_t(b + 1) / std::size_t(blocks);
+            const std::size_t lo = block_edge(n, b, blocks), hi = block_edge(n, b + 1, blocks);
             const auto r = integrator::step(settings_.integration, particles_, scalar(dt_), lo, hi);
             fastest2 = std::max(fastest2, r.fastest2);
             probe += r.probe;
