@@ -12,9 +12,9 @@
 # interleaved (1 thread, 2 threads, 1 thread, ...), pinned with taskset (CPU 0; CPUs 0-1 with
 # OMP_PROC_BIND=true); the median wall time per step and the speed-up (1-thread median over the
 # 2-thread median). Then one `perf record` of each, and the share of the samples by part of the
-# step: the force loop (force_block), the gather (gather_forces), the integration (leapfrog step),
-# the serial rest of the step (simulation::step or run, into which the compiler may inline step:
-# bond log, boundary, checks), the rebuilds (neighbour list, time-step update), OpenMP's
+# step: the force loop (force_block), the gather (gather_forces or gather_block), the integration
+# (leapfrog step), the serial rest of the step (simulation::step, run or forces_and_motion, into
+# which the compiler may inline step: bond log, boundary, checks), the rebuilds (neighbour list, time-step update), OpenMP's
 # runtime (libgomp: barrier waits and spinning), and everything else. The machine's 1-minute load
 # is printed with each block of runs.
 #
@@ -82,8 +82,8 @@ for scene in $SCENES; do
                 else if (line ~ /leapfrog</ && tail ~ /^step<(double|float)>/) part = "integration"
                 else if (line !~ /simulation</) part = "other"
                 else if (tail ~ /^(force_block|compute_contact_forces)/) part = "force loop"
-                else if (tail ~ /^gather_forces/) part = "gather"
-                else if (tail ~ /^(step|run)/) part = "serial rest of step"
+                else if (tail ~ /^(gather_forces|gather_block)/) part = "gather"
+                else if (tail ~ /^(step|run|forces_and_motion)/) part = "serial rest of step"
                 else if (tail ~ /^(rebuild|update_time_step)/) part = "rebuild"
                 else part = "other"
                 share[part] += p

@@ -11,8 +11,8 @@
 //   4. boundary forces (walls, membranes) in a fixed serial order;
 //   5. integrate (which also reports the fastest disc and a NaN probe), move the boundary, watch
 //      for NaN or a blow-up.
-// Steps 2, 3 and 5 write each output from exactly one loop iteration, so the result is the same
-// bits for any number of threads.
+// Steps 2 to 5 run in one parallel region. Steps 2, 3 and 5 write each output from exactly one
+// loop iteration, so the result is the same bits for any number of threads.
 #pragma once
 
 #include <algorithm>
@@ -68,7 +68,7 @@ public:
         time_step_settings time_step{};
         double density = 2600.0;  // solid density rho_s (kg/m^3), Table 3
         int threads = 0;          // OpenMP threads of this simulation's work; 0 keeps the runtime's default
-        std::size_t parallel_min_items = parallel_threshold;  // smaller loops run on one thread
+        std::size_t parallel_min_items = parallel_threshold;  // a step with fewer rows and discs runs on one thread
 
         void validate() const {
             contact.validate();
@@ -104,11 +104,7 @@ public:
     void step() {
         const thread_scope threads(settings_.threads);
         if (needs_rebuild()) rebuild();
-        compute_contact_forces();
-        if constexpr (contact_law::has_bond) log_failures();
-        gather_forces();
-        boundary_.apply(particles_);
-        const auto report = integrate();
+        const auto report = forces_and_motion();
         boundary_.advance(particles_, dt_);
         watch(report);
         // Upper bound of any disc's travel since the rebuild, for the Verlet trigger: no extra pass.
@@ -306,23 +302,48 @@ private:
         return n * std::size_t(b) / std::size_t(blocks);
     }
 
-    void compute_contact_forces() {
-        const std::size_t n = contacts_.size();
-        const int blocks = n >= settings_.parallel_min_items ? max_threads() : 1;
+    /// Contact forces, bond log, gather, boundary forces and integration of one step, in one
+    /// parallel region: one team wake-up and join per step instead of three. Each part splits its
+    /// items into fixed blocks and writes each output from one block, so the result does not
+    /// depend on the team size.
+    integrate::step_report<scalar> forces_and_motion() {
+        const std::size_t rows = contacts_.size(), n = particles_.size();
+        const bool parallel = std::max(rows, n) >= settings_.parallel_min_items;
+        const int blocks = parallel ? max_threads() : 1;
         if constexpr (contact_law::has_bond) failed_in_block_.assign(std::size_t(blocks), 0);
-        // Parallel over fixed blocks; each block is one plain vectorisable loop (an OpenMP-outlined
-        // loop reads its shared pointers through a struct and does not vectorise).
-MHBS_OMP(omp parallel for schedule(static, 1) if (blocks > 1))
-        for (int b = 0; b < blocks; ++b) {
-            const std::size_t begin = block_edge(n, b, blocks), end = block_edge(n, b + 1, blocks);
-            force_block(begin, end);
-            // Counted here, in parallel and while the block's rows are in cache: the serial log
-            // scan over every row was 4-5 % of a 1-thread bonded step (24,000 discs, perf), all of
-            // it outside the parallel part.
-            if constexpr (contact_law::has_bond)
-                failed_in_block_[std::size_t(b)] = contact_law::count_failed(
-                    std::as_const(contacts_).history_columns().data(), begin, end);
+        scalar fastest2 = 0, probe = 0;
+MHBS_OMP(omp parallel if (parallel && blocks > 1))
+        {
+            // Fixed blocks, each one plain vectorisable loop (an OpenMP-outlined loop reads its
+            // shared pointers through a struct and does not vectorise).
+MHBS_OMP(omp for schedule(static, 1))
+            for (int b = 0; b < blocks; ++b) {
+                const std::size_t begin = block_edge(rows, b, blocks), end = block_edge(rows, b + 1, blocks);
+                force_block(begin, end);
+                // Counted here, in parallel and while the block's rows are in cache: the serial log
+                // scan over every row was 4-5 % of a 1-thread bonded step (24,000 discs, perf).
+                if constexpr (contact_law::has_bond)
+                    failed_in_block_[std::size_t(b)] = contact_law::count_failed(
+                        std::as_const(contacts_).history_columns().data(), begin, end);
+            }
+            // The log touches only the step-event column, which the gather does not read.
+            if constexpr (contact_law::has_bond) {
+MHBS_OMP(omp single nowait)
+                log_failures();
+            }
+MHBS_OMP(omp for schedule(static, 1))
+            for (int b = 0; b < blocks; ++b) gather_block(block_edge(n, b, blocks), block_edge(n, b + 1, blocks));
+MHBS_OMP(omp single)
+            boundary_.apply(particles_);
+MHBS_OMP(omp for schedule(static, 1) reduction(max : fastest2) reduction(+ : probe))
+            for (int b = 0; b < blocks; ++b) {
+                const auto r = integrator::step(settings_.integration, particles_, scalar(dt_),
+                                                block_edge(n, b, blocks), block_edge(n, b + 1, blocks));
+                fastest2 = std::max(fastest2, r.fastest2);
+                probe += r.probe;
+            }
         }
+        return {fastest2, probe};
     }
 
     /// Failures into the bond log, serially in row order (deterministic), over the blocks that had any.
@@ -392,12 +413,12 @@ MHBS_OMP(omp simd)
         }
     }
 
-    void gather_forces() {
+    /// Sum of the contact forces and moments on discs [lo, hi), from the CSR incidence lists. Not
+    /// inlined (one call per block) so that a profile still tells the gather from the rest.
+    [[gnu::noinline]] void gather_block(std::size_t lo, std::size_t hi) {
         auto& p = particles_;
         const auto& c = contacts_;
-        const std::size_t n = p.size();
-MHBS_OMP(omp parallel for schedule(static) if (n >= settings_.parallel_min_items))
-        for (std::size_t q = 0; q < n; ++q) {
+        for (std::size_t q = lo; q < hi; ++q) {
             scalar fx = 0, fy = 0, t = 0;
             const scalar rq = p.r[q];
             for (std::uint32_t e = c.offsets[q]; e < c.offsets[q + 1]; ++e) {
@@ -416,20 +437,6 @@ MHBS_OMP(omp parallel for schedule(static) if (n >= settings_.parallel_min_items
             p.fy[q] = fy;
             p.torque[q] = t;
         }
-    }
-
-    integrate::step_report<scalar> integrate() {
-        scalar fastest2 = 0, probe = 0;
-        const std::size_t n = particles_.size();
-        const int blocks = max_threads();
-MHBS_OMP(omp parallel for schedule(static, 1) reduction(max : fastest2) reduction(+ : probe) if (n >= settings_.parallel_min_items))
-        for (int b = 0; b < blocks; ++b) {
-            const std::size_t lo = block_edge(n, b, blocks), hi = block_edge(n, b + 1, blocks);
-            const auto r = integrator::step(settings_.integration, particles_, scalar(dt_), lo, hi);
-            fastest2 = std::max(fastest2, r.fastest2);
-            probe += r.probe;
-        }
-        return {fastest2, probe};
     }
 
     void watch(const integrate::step_report<scalar>& report) const {

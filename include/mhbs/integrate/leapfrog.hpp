@@ -36,9 +36,10 @@ struct leapfrog {
         }
     };
 
-    /// Advances particles [begin, end); reports the largest squared speed and a NaN probe.
+    /// Advances particles [begin, end); reports the largest squared speed and a NaN probe. Not
+    /// inlined (one call per block) so that a profile still tells the integration from the rest.
     template <class S>
-    static step_report<S> step(const parameters& prm, particle_store<S>& p, S dt, std::size_t begin, std::size_t end) noexcept {
+    [[gnu::noinline]] static step_report<S> step(const parameters& prm, particle_store<S>& p, S dt, std::size_t begin, std::size_t end) noexcept {
         const S gx = S(prm.gravity_x), gy = S(prm.gravity_y);
         S* __restrict x = p.x.data();
         S* __restrict y = p.y.data();
