@@ -205,11 +205,16 @@ L_R=$(med lammps granular_rolling_sds 1)
     done
     echo "lammps_gran_hooke_history_particle_steps_per_s,$L_H,,"
     echo "lammps_granular_rolling_sds_particle_steps_per_s,$L_R,,"
-    awk -v a="$(med mhbs frictional 1)" -v b="$L_H" 'BEGIN { r = a / b; printf "ratio_frictional_1t_vs_gran_hooke_history,%.3f,3 (issue 2) / 5 (issue 5),%s\n", r, (r >= 5 ? "both" : (r >= 3 ? "issue 2 only" : "no")) }'
-    awk -v a="$(med mhbs rolling 1)" -v b="$L_R" 'BEGIN { r = a / b; printf "ratio_rolling_1t_vs_granular_rolling_sds,%.3f,5,%s\n", r, (r >= 5 ? "yes" : "no") }'
-    awk -v a="$(med mhbs bonded 1)" -v b="$L_H" 'BEGIN { r = a / b; printf "ratio_bonded_1t_vs_gran_hooke_history,%.3f,3,%s\n", r, (r >= 3 ? "yes" : "no") }'
+    # Targets of issue 14: settled packing (PRESSURE=0) / consolidated (PRESSURE > 0).
+    if [ "$PRESSURE" != 0 ]; then t_f=6; t_r=8; t_b=4; else t_f=5; t_r=6; t_b=3; fi
+    ratio() {  # $1 name, $2 mhbs rate, $3 LAMMPS rate, $4 target
+        awk -v n="$1" -v a="$2" -v b="$3" -v t="$4" 'BEGIN { r = a / b; printf "%s,%.3f,%s,%s\n", n, r, t, (r >= t ? "yes" : "no") }'
+    }
+    ratio ratio_frictional_1t_vs_gran_hooke_history "$(med mhbs frictional 1)" "$L_H" $t_f
+    ratio ratio_rolling_1t_vs_granular_rolling_sds "$(med mhbs rolling 1)" "$L_R" $t_r
+    ratio ratio_bonded_1t_vs_gran_hooke_history "$(med mhbs bonded 1)" "$L_H" $t_b
     for s in frictional rolling bonded; do
-        awk -v a="$(med mhbs $s 2)" -v b="$(med mhbs $s 1)" -v s=$s 'BEGIN { r = a / b; printf "speedup_%s_2t_vs_1t,%.3f,1.8,%s\n", s, r, (r >= 1.8 ? "yes" : "no") }'
+        ratio speedup_${s}_2t_vs_1t "$(med mhbs $s 2)" "$(med mhbs $s 1)" 1.85
     done
     # The same 1-thread ratios from CPU time (particle-steps per CPU second): on a shared machine
     # this leaves out the time either code waited for its core. Wall-time ratios above are the

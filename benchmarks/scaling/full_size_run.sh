@@ -4,6 +4,7 @@
 #
 #   bash benchmarks/scaling/full_size_run.sh RATE [RATE...]     # run (or resume) and report
 #   REPORT_ONLY=1 bash benchmarks/scaling/full_size_run.sh 0.0625 0.03125
+#   MAX_STRAIN=0.02 THREADS=1 bash benchmarks/scaling/full_size_run.sh 0.0625 0.03125   # the peak's halving only
 #
 # Knobs (environment): BIN (build/examples), OUT (results/full_size), PARTICLES (24000), SEED (1),
 # THREADS (1 per run: the runs of several rates go side by side, one core each), MAX_STRAIN (0.10),
@@ -33,7 +34,10 @@ CHECKPOINT=${CHECKPOINT:-0.01}
 CONSOLIDATION_RATE=${CONSOLIDATION_RATE:-0.125}
 [ $# -ge 1 ] || { sed -n '2,8p' "$0"; exit 2; }
 mkdir -p "$OUT"
-dir_of() { echo "$OUT/n${PARTICLES}_seed${SEED}_r$1"; }
+# A run that stops short of 10 % gets its own folder: it is not a piece of the 10 % run.
+suffix=""
+awk -v m="$MAX_STRAIN" 'BEGIN { exit !(m < 0.10) }' && suffix="_to$MAX_STRAIN"
+dir_of() { echo "$OUT/n${PARTICLES}_seed${SEED}_r$1$suffix"; }
 
 if [ -z "${REPORT_ONLY:-}" ]; then
     pids=()
@@ -62,7 +66,9 @@ if [ -z "${REPORT_ONLY:-}" ]; then
 fi
 
 echo
-printf '%9s %9s %9s %10s %10s %10s %9s %10s %8s %9s %8s\n' rate steps "consol." "before (s)" "shear (s)" "total (s)" "steps/s" "peak kPa" "at %" "q10 kPa" broken
+q_label="q10 kPa"
+[ -n "$suffix" ] && q_label="q end kPa"  # runs that stop short of 10 %: q at their last strain
+printf '%9s %9s %9s %10s %10s %10s %9s %10s %8s %9s %8s\n' rate steps "consol." "before (s)" "shear (s)" "total (s)" "steps/s" "peak kPa" "at %" "$q_label" broken
 for rate in "$@"; do
     d=$(dir_of "$rate")
     [ -s "$d/summary.json" ] || { printf '%9s   (not finished)\n' "$rate"; continue; }
@@ -94,10 +100,16 @@ set -- $(printf '%s\n' "$@" | sort -g -r)
 while [ $# -ge 2 ]; do
     a=$(dir_of "$1") b=$(dir_of "$2")
     if [ -s "$a/summary.json" ] && [ -s "$b/summary.json" ]; then
-        /usr/bin/python3 - "$a" "$b" "$1" "$2" <<'EOF'
+        /usr/bin/python3 - "$a" "$b" "$1" "$2" "$MAX_STRAIN" <<'EOF'
 import json, sys
 a, b = (json.load(open(f"{p}/summary.json")) for p in sys.argv[1:3])
 dp = abs(a["peak_q"] - b["peak_q"]) / b["peak_q"]
+if float(sys.argv[5]) < 0.10:
+    # Stopped short of 10 %: there is no residual to compare, only the peak.
+    verdict = "passes" if dp < 0.05 else "fails"
+    print(f"halving {sys.argv[3]} -> {sys.argv[4]} 1/s (peak only: runs stop at {100*float(sys.argv[5]):.0f} %): "
+          f"peak {a['peak_q']/1e3:.1f} -> {b['peak_q']/1e3:.1f} kPa ({100*dp:.1f} %): {verdict} on the peak (within 5 %)")
+    sys.exit()
 dr = abs(a["residual_q"] - b["residual_q"]) / b["residual_q"]
 verdict = "passes" if dp < 0.05 and dr < 0.10 else "fails"
 print(f"halving {sys.argv[3]} -> {sys.argv[4]} 1/s: peak {a['peak_q']/1e3:.1f} -> {b['peak_q']/1e3:.1f} kPa ({100*dp:.1f} %), "
