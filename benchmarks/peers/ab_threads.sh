@@ -32,22 +32,9 @@ for side in before after; do
         "$src/benchmarks/peers/mhbs_driver.cpp" -lfmt -o "$WORK/driver_$side"
 done
 
-RES=benchmarks/results
-BASE=$RES/packing_growth_1500_seed1.txt
-PACKING=${PACKING:-$RES/packing_growth_1500_seed1_x16.txt}
-if [ ! -s "$PACKING" ]; then
-    [ -x "$BUILD/benchmarks/scaling" ] || cmake --build "$BUILD" --target scaling
-    [ -s "$BASE" ] || OMP_NUM_THREADS=1 "$BUILD/benchmarks/scaling" pack 1500 1 "$BASE"
-    "$BUILD/benchmarks/scaling" tile "$BASE" 16 "$PACKING"
-fi
-
-run() {  # $1 side, $2 scene, $3 threads -> seconds
-    local cpus=0
-    [ "$3" -ge 2 ] && cpus=0-$(($3 - 1))
-    taskset -c "$cpus" env OMP_NUM_THREADS="$3" OMP_PROC_BIND=true \
-        "$WORK/driver_$1" run "$PACKING" "$2" "$STEPS" "$3" 0 50 | cut -d, -f6
-}
-median() { sort -g | awk '{ a[NR] = $1 } END { print NR % 2 ? a[(NR + 1) / 2] : 0.5 * (a[NR / 2] + a[NR / 2 + 1]) }'; }
+source "$ROOT/benchmarks/peers/tile_runs.sh"
+tile_packing
+run() { timed_run "$WORK/driver_$1" "$2" "$3"; }  # $1 side, $2 scene, $3 threads -> seconds
 
 echo "== $REV (before) against the work tree (after): $(($(wc -l <"$PACKING") - 3)) discs in $PACKING, $STEPS steps, $REPEATS interleaved repeats"
 for scene in $SCENES; do

@@ -63,7 +63,7 @@ DISC_BYTES=220
 DISC_FLOPS=41
 DISC_FOOTPRINT=100
 
-median() { sort -g | awk '{ a[NR] = $1 } END { print NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
+source "$ROOT/benchmarks/peers/tile_runs.sh"  # median
 
 for pass in $(seq 1 "$PASSES"); do
     echo "== pass $pass of $PASSES ($STEPS steps, $REPEATS interleaved repeats, 1 thread on CPU 0; load $(cut -d' ' -f1-3 /proc/loadavg))"

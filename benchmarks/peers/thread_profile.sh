@@ -41,20 +41,9 @@ fi
 g++ $CXXFLAGS -g -std=c++20 -fopenmp -I "$SRC/include" -I /usr/include/eigen3 \
     "$SRC/benchmarks/peers/mhbs_driver.cpp" -lfmt -o "$WORK/mhbs_driver"
 
-RES=benchmarks/results
-BASE=$RES/packing_growth_1500_seed1.txt
-PACKING=$RES/packing_growth_1500_seed1_x16.txt
-[ -x "$BUILD/benchmarks/scaling" ] || cmake --build "$BUILD" --target scaling
-[ -s "$BASE" ] || OMP_NUM_THREADS=1 "$BUILD/benchmarks/scaling" pack 1500 1 "$BASE"
-[ -s "$PACKING" ] || "$BUILD/benchmarks/scaling" tile "$BASE" 16 "$PACKING"
-
-run() {  # $1 scene, $2 threads -> seconds
-    local cpus=0
-    [ "$2" -ge 2 ] && cpus=0-$(($2 - 1))
-    taskset -c "$cpus" env OMP_NUM_THREADS="$2" OMP_PROC_BIND=true \
-        "$WORK/mhbs_driver" run "$PACKING" "$1" "$STEPS" "$2" 0 50 | cut -d, -f6
-}
-median() { sort -g | awk '{ a[NR] = $1 } END { print NR % 2 ? a[(NR + 1) / 2] : 0.5 * (a[NR / 2] + a[NR / 2 + 1]) }'; }
+source "$ROOT/benchmarks/peers/tile_runs.sh"
+tile_packing
+run() { timed_run "$WORK/mhbs_driver" "$1" "$2"; }  # $1 scene, $2 threads -> seconds
 
 echo "== ${REV:-work tree}: $(wc -l <"$PACKING") lines in $PACKING, $STEPS steps, $REPEATS interleaved repeats"
 for scene in $SCENES; do
