@@ -312,7 +312,7 @@ private:
         const int blocks = parallel ? max_threads() : 1;
         if constexpr (contact_law::has_bond) failed_in_block_.assign(std::size_t(blocks), 0);
         scalar fastest2 = 0, probe = 0;
-MHBS_OMP(omp parallel if (parallel && blocks > 1))
+MHBS_OMP(omp parallel if (blocks > 1))
         {
             // Fixed blocks, each one plain vectorisable loop (an OpenMP-outlined loop reads its
             // shared pointers through a struct and does not vectorise).
