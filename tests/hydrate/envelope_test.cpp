@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <catch2/catch.hpp>
 
@@ -157,4 +158,62 @@ TEST_CASE("l_cr outside [0.6, 1.5] mm is refused", "[hydrate][envelope][validati
     CHECK_NOTHROW(mhbs::envelope_parameters_from_lcr(0.6 / 1000));
     CHECK_NOTHROW(mhbs::envelope_parameters_from_lcr(0.1 * 6e-3));
     CHECK_NOTHROW(mhbs::envelope_parameters_from_lcr(1.5 / 1000));
+}
+
+namespace {
+// The exact shape x (1 + g (ln 1/x)^f), recovered from Eq. 9c with mu_b R_cb = 1 (R_tb = 0, so
+// x = Fn_b / R_cb = Fn_b).
+template <class S>
+S exact_shape(S x, S g, S f) {
+    return mhbs::bond_shear_resistance<S>(x, S(0), S(1), S(1), g, f);
+}
+}  // namespace
+
+TEST_CASE("the log- and pow-free lower bound of the envelope shape, by hand", "[hydrate][envelope]") {
+    // x = 0.5: a = 2 (1 - 0.5) / (1 + 0.5) = 2/3 (ln 2 = 0.6931 above it).
+    // f = 0.975 <= 1: a^f >= min(a, 1) = 2/3, so the bound is 0.5 (1 + 2.14 * 2/3) = 1.213333;
+    //   the exact shape is 0.5 (1 + 2.14 * 0.6931^0.975) = 0.5 (1 + 2.14 * 0.699528) = 1.248494.
+    const double eps64 = 1.0 - 64 * std::numeric_limits<double>::epsilon();
+    CHECK(mhbs::envelope_shape_lower_bound(0.5, 2.14, 0.975) == Approx(0.5 * (1 + 2.14 * 2.0 / 3.0) * eps64).epsilon(1e-15));
+    CHECK(exact_shape(0.5, 2.14, 0.975) == Approx(1.248494).epsilon(1e-6));
+    // f = 1.2 in (1, 2]: a^f >= max(1.2 a - 0.2, min(a, a^2)) = max(0.6, 4/9) = 0.6, so the bound
+    //   is 0.5 (1 + 1.5 * 0.6) = 0.95; exact 0.5 (1 + 1.5 * 0.6931^1.2) = 0.5 (1 + 1.5 * 0.644155) = 0.983116.
+    CHECK(mhbs::envelope_shape_lower_bound(0.5, 1.5, 1.2) == Approx(0.95 * eps64).epsilon(1e-15));
+    CHECK(exact_shape(0.5, 1.5, 1.2) == Approx(0.983116).epsilon(1e-6));
+    // f = 1.2, x = 0.9: a = 0.2 / 1.9 = 0.105263; the tangent is negative there, so min(a, a^2) =
+    //   0.011080 holds: 0.9 (1 + 1.5 * 0.011080) = 0.914958.
+    CHECK(mhbs::envelope_shape_lower_bound(0.9, 1.5, 1.2) == Approx(0.9 * (1 + 1.5 * (0.2 / 1.9) * (0.2 / 1.9)) * eps64).epsilon(1e-15));
+    // x = 0.1: a = 1.8 / 1.1 = 1.636 > 1, so min(a, 1) = 1: 0.1 (1 + 2.14) = 0.314 (exact 0.1 (1 + 2.14 * 2.3026^0.975) = 0.5826).
+    CHECK(mhbs::envelope_shape_lower_bound(0.1, 2.14, 0.975) == Approx(0.314 * eps64).epsilon(1e-15));
+    // At x = 1 both are 1 (less the 64 epsilon margin); outside the shape's domain x is clamped.
+    CHECK(mhbs::envelope_shape_lower_bound(1.0, 2.14, 0.975) == Approx(eps64).epsilon(1e-15));
+    CHECK(mhbs::envelope_shape_lower_bound(1.7, 2.14, 0.975) == Approx(eps64).epsilon(1e-15));
+    CHECK(mhbs::envelope_shape_lower_bound(-0.3, 2.14, 0.975) == 0.0);
+    // An f beyond 2 or a negative g: only the trivial bound x.
+    CHECK(mhbs::envelope_shape_lower_bound(0.5, 2.14, 2.5) == Approx(0.5 * eps64).epsilon(1e-15));
+    CHECK(mhbs::envelope_shape_lower_bound(0.5, -1.0, 0.975) == Approx(0.5 * eps64).epsilon(1e-15));
+}
+
+TEMPLATE_TEST_CASE("the lower bound stays below the exact envelope over Eq. 10's whole l_cr range", "[hydrate][envelope]",
+                   float, double) {
+    using S = TestType;
+    double tightest_above_04 = 1.0;
+    for (int step = 0; step <= 90; ++step) {
+        const auto e = mhbs::envelope_parameters_from_lcr(0.6e-3 + step * 1e-5);
+        for (const auto& [g, f] : {std::pair{e.g_s, e.f_s}, std::pair{e.g_r, e.f_r}}) {
+            for (int k = 0; k <= 20000; ++k) {
+                // x from the smallest normal number to 1, densest near 1 (where bound and exact meet).
+                const S x = k == 0 ? std::numeric_limits<S>::min() : S(1) - S(std::pow(1.0 - k / 20000.0, 3.0));
+                const S lo = mhbs::envelope_shape_lower_bound(x, S(g), S(f));
+                const S ex = exact_shape(x, S(g), S(f));
+                REQUIRE(lo <= ex);
+                REQUIRE(lo >= S(0.999) * x);  // never below the trivial bound x it replaces
+                if (x >= S(0.4)) tightest_above_04 = std::min(tightest_above_04, double(lo) / double(ex));
+            }
+        }
+    }
+    // Tight where loaded bonds live (x >= 0.4: from a small tension up to R_cb): the worst case is
+    // the rolling shape at l_cr = 0.6 mm (f_r = 0.761), 0.8466 near x = 0.85 (computed on the same grid).
+    CHECK(tightest_above_04 > 0.84);
+    CHECK(tightest_above_04 < 0.85);
 }

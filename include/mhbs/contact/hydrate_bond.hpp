@@ -4,7 +4,8 @@
 // neighbour rebuilds like any history and costs nothing in a scene without this part. The kernel
 // runs in two passes: a branch-free one over every row (the intact and debris laws are both
 // evaluated and the state selects, so the contact loop vectorises), then Eq. 9's log and pow only
-// for the few bonds whose trial forces leave a cheap inner ellipse. Envelope resistances are compared
+// for the few bonds whose trial forces leave a cheap inner ellipse (a log- and pow-free lower bound
+// of the envelope). Envelope resistances are compared
 // without division (Fs^2 R_rb^2 + M^2 R_sb^2 >= R_sb^2 R_rb^2), so a vanishing resistance at
 // Fn_b -> -R_tb cannot produce 0/0.
 //
@@ -184,12 +185,13 @@ struct hydrate_bond {
         const S r_tb = b * S(p.sigma_t), r_cb = b * S(p.sigma_c);
         const bool fails_tension = fn_trial < -r_tb;
         const bool fails_compression = fn_trial > r_cb;
-        // The envelope shape x (1 + g (ln 1/x)^f) is at least x, so R_sb >= mu_b R_cb x and
-        // R_rb >= B R_cb x / 6. Inside that smaller ellipse the bond surely holds; outside it
-        // resolve() evaluates Eq. 9 (its log and pow were half the bonded scene's time).
+        // Inside the ellipse of envelope_shape_lower_bound() the bond surely holds; outside it
+        // resolve() evaluates Eq. 9. The bound was x alone, 2.5 times below the shape at x = 0.5:
+        // in a sheared 24,000-disc specimen resolve()'s log and pow were then 13-16 % of the step.
         const S span = r_cb + r_tb;
         const S x = span > S(0) ? (fn_trial + r_tb) / span : S(0);
-        const S rs_lo = S(p.mu_b) * r_cb * x, rr_lo = b * r_cb * x / S(6);
+        const S rs_lo = S(p.mu_b) * r_cb * envelope_shape_lower_bound(x, S(p.envelope.g_s), S(p.envelope.f_s));
+        const S rr_lo = b * r_cb * envelope_shape_lower_bound(x, S(p.envelope.g_r), S(p.envelope.f_r)) / S(6);
         const S rs_lo2 = rs_lo * rs_lo, rr_lo2 = rr_lo * rr_lo;
         const bool surely_holds = fs_trial * fs_trial * rr_lo2 + m_trial * m_trial * rs_lo2 < rs_lo2 * rr_lo2;
         // Bitwise & and | on the bools: && and || become selects GCC 12 cannot vectorise here.

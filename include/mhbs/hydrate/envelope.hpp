@@ -87,6 +87,27 @@ template <class S>
 
 }  // namespace detail
 
+/// A lower bound of Eq. 9's shape x (1 + g (ln 1/x)^f) without log or pow, for x in (0, 1], so the
+/// bond loop can tell the bonds that surely hold from those that need the exact envelope:
+/// - ln(1/x) >= a = 2 (1 - x) / (1 + x) (ln y >= 2 (y - 1) / (y + 1) for y >= 1: both sides vanish
+///   at y = 1 and the derivative of their difference is (y - 1)^2 / (y (y + 1)^2) >= 0);
+/// - for 0 < f <= 1, a^f >= min(a, 1) (a^f is monotone in f on each side of a = 1); for
+///   1 < f <= 2, a^f >= max(f a - f + 1, min(a, a^2)) (the first is the tangent at a = 1 of the
+///   convex a^f, the second as before); both bounds grow with a;
+/// - with g >= 0 the shape is monotone in the bounded term.
+/// Eq. 10 keeps f in [0.76, 1.19] and g above 1.2 over its l_cr range; other f or a negative g fall
+/// back to the shape's trivial bound x. The result is lowered by 64 epsilon so that rounding in the
+/// exact log and pow cannot put the exact value below it.
+template <class S>
+[[nodiscard]] inline S envelope_shape_lower_bound(S x, S g, S f) noexcept {
+    const S xc = std::clamp(x, S(0), S(1));
+    const S a = S(2) * (S(1) - xc) / (S(1) + xc);
+    const S a_pow_f = f <= S(1) ? std::min(a, S(1)) : std::max(f * a - f + S(1), std::min(a, a * a));
+    const bool usable = f > S(0) && f <= S(2) && g >= S(0);
+    const S shape = xc * (S(1) + (usable ? g : S(0)) * a_pow_f);
+    return shape * (S(1) - S(64) * std::numeric_limits<S>::epsilon());
+}
+
 /// Eq. 9c: shear resistance R_sb = mu_b R_cb x (1 + g_s (ln 1/x)^f_s). Finite for every Fn_b;
 /// R_sb -> 0 at Fn_b = -R_tb and R_sb = mu_b R_cb at Fn_b = R_cb.
 template <class S>
