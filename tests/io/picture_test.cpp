@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mhbs/io/chart.hpp"
@@ -266,6 +268,41 @@ TEST_CASE("chart SVG: axes, legend, right axis, circles", "[io][picture]") {
     CHECK(s.find("stroke-dasharray") != std::string::npos);
     CHECK(s.find("<ellipse") != std::string::npos);  // circle in data units without equal aspect
     CHECK(count_of(s, "<g") == count_of(s, "</g>"));
+}
+
+TEST_CASE("state labels a few pixels apart each sit by their own dot", "[io][picture]") {
+    // The 24,000-disc run at 0.015625 1/s: the peak B (2,351 kPa at 0.08 %) at the top of the plot
+    // and A (2,215 kPa at 0.10 %) 6 px right and 17 px below it. The old rule put B's label below
+    // its dot, beside A's, and A's above its own, beside B's: they read as swapped.
+    mhbs::io::chart c{.title = "q", .x_label = "eps_a", .y_label = "q"};
+    mhbs::io::series q{.name = "q"};
+    for (int k = 0; k <= 200; ++k) {
+        const double e = 0.01 * k;
+        q.x.push_back(e);
+        q.y.push_back(k == 0 ? -4 : e < 0.08 ? 2351 * e / 0.08 : 1500 + 851 * std::exp(-(e - 0.08) / 0.05));
+    }
+    c.lines = {q};
+    c.points = {{"O", 0, -4}, {"B", 0.08, 2351}, {"A", 0.10, 2215}, {"C", 2.0, 1640}};
+    const std::string s = mhbs::io::chart_svg(c, 900, 480);  // one panel of stress_strain.png
+    const auto attribute = [&](std::size_t at, const std::string& name) {
+        const std::size_t p = s.find(name + "=\"", at) + name.size() + 2;
+        return std::stod(s.substr(p, s.find('"', p) - p));
+    };
+    std::vector<std::pair<double, double>> dots;
+    for (std::size_t p = s.find("<circle"); p != std::string::npos; p = s.find("<circle", p + 1))
+        dots.emplace_back(attribute(p, "cx"), attribute(p, "cy"));
+    REQUIRE(dots.size() == 4);
+    const char* labels[] = {"O", "B", "A", "C"};
+    for (std::size_t k = 0; k < 4; ++k) {
+        const std::size_t t = s.rfind("<text", s.find(std::string(">") + labels[k] + "</text>"));
+        const bool left = s.substr(t, s.find('>', t) - t).find("text-anchor=\"end\"") != std::string::npos;
+        // The label's box: 14 px bold, 0.62 em a character, ascent 0.75 em above the baseline.
+        const double x = attribute(t, "x"), y = attribute(t, "y") - 0.375 * 14;
+        const double cx = left ? x - 0.31 * 14 : x + 0.31 * 14;
+        const auto dist = [&](std::size_t q) { return std::hypot(cx - dots[q].first, y - dots[q].second); };
+        for (std::size_t q = 0; q < 4; ++q)
+            if (q != k) CHECK(dist(k) < dist(q));
+    }
 }
 
 TEST_CASE("stacked charts: panels one above the other in one SVG", "[io][picture]") {

@@ -178,6 +178,59 @@ struct data_bounds {
     [[nodiscard]] bool empty() const { return !(x0 <= x1); }
 };
 
+struct label_dot {
+    double x, y;
+    const marker* source;
+};
+struct label_spot {
+    double x, y;  ///< text baseline point
+    bool left;    ///< text ends at x (else starts there)
+};
+
+/// A spot for each dot's label (14 px bold): the first of up-right, up-left, right, left,
+/// down-right, down-left whose box stays inside [x0, x1] x [y0, y1] and keeps 3 px from every
+/// other dot and from the labels placed before; if none does, the one with the fewest clashes.
+[[nodiscard]] inline std::vector<label_spot> place_labels(const std::vector<label_dot>& dots, double x0, double y0,
+                                                          double x1, double y1) {
+    struct box {
+        double l, t, r, b;
+    };
+    constexpr double size = 14, ascent = 0.75 * size, descent = 0.25 * size, dot_clear = 4.5 + 3;
+    struct offset {
+        double dx, dy;
+        bool left;
+    };
+    constexpr offset tries[] = {{7, -8, false}, {-7, -8, true}, {9, 5, false}, {-9, 5, true}, {7, 8 + size, false}, {-7, 8 + size, true}};
+    std::vector<box> placed;
+    std::vector<label_spot> out;
+    for (std::size_t k = 0; k < dots.size(); ++k) {
+        const double w = text_width(dots[k].source->label, size);
+        int best_clashes = std::numeric_limits<int>::max();
+        label_spot best{};
+        box best_box{};
+        for (const offset& o : tries) {
+            const double lx = dots[k].x + o.dx, ly = dots[k].y + o.dy;
+            const box b{o.left ? lx - w : lx, ly - ascent, o.left ? lx : lx + w, ly + descent};
+            int clashes = (b.l < x0 || b.r > x1 || b.t < y0 || b.b > y1) ? 1 : 0;
+            for (std::size_t q = 0; q < dots.size(); ++q) {
+                if (q == k) continue;
+                const double cx = std::clamp(dots[q].x, b.l, b.r), cy = std::clamp(dots[q].y, b.t, b.b);
+                clashes += std::hypot(cx - dots[q].x, cy - dots[q].y) < dot_clear;
+            }
+            for (const box& p : placed) clashes += b.l < p.r && p.l < b.r && b.t < p.b && p.t < b.b;
+            if (clashes < best_clashes) {
+                best_clashes = clashes;
+                best = {lx, ly, o.left};
+                best_box = b;
+            }
+            if (clashes == 0) break;
+        }
+        placed.push_back(best_box);
+        out.push_back(best);
+    }
+    return out;
+}
+
 }  // namespace detail
 
 /// Writes `c` as an SVG of `width` x `height` pixels to `path` (atomically).
@@ -337,16 +390,22 @@ inline std::string chart_svg(const chart& c, int width = 900, int height = 600) 
         cv.text(plot.x + 0.5 * plot.width, 0.5 * m.top + 0.35 * title_size, c.title,
                 {title_size, text_anchor::middle, "#111", true});
 
-    // Labelled points: a dot with a white rim, the label up-right (up-left near the right edge).
+    // Labelled points: a dot with a white rim, and its label at the first spot around it (up-right
+    // first) that stays in the plot and keeps clear of the other dots and the labels placed
+    // before. States a few pixels apart (a peak B just before A) otherwise read as swapped.
+    std::vector<detail::label_dot> dots;
     for (const marker& p : c.points) {
         const view_transform& t = p.right_axis ? tr : tl;
         const double x = t.px(p.x), y = t.py(p.y);
         if (x < plot.x - 1 || x > right_edge + 1 || y < plot.y - 1 || y > bottom + 1) continue;
+        dots.push_back({x, y, &p});
+    }
+    const auto spots = detail::place_labels(dots, plot.x, plot.y, right_edge, bottom);
+    for (std::size_t k = 0; k < dots.size(); ++k) {
+        const marker& p = *dots[k].source;
         const std::string col = p.colour.empty() ? "#111" : p.colour;
-        cv.circle(x, y, 4.5, col, stroke_style{"white", 1.5});
-        const bool flip = x > right_edge - 30;
-        const double ly = y - 8 < plot.y + 14 ? y + 8 + 14 : y - 8;
-        cv.text(flip ? x - 7 : x + 7, ly, p.label, {14, flip ? text_anchor::end : text_anchor::start, col, true});
+        cv.circle(dots[k].x, dots[k].y, 4.5, col, stroke_style{"white", 1.5});
+        cv.text(spots[k].x, spots[k].y, p.label, {14, spots[k].left ? text_anchor::end : text_anchor::start, col, true});
     }
 
     // Legend in the corner that hides the fewest data points.
