@@ -4,10 +4,10 @@
 // neighbour rebuilds like any history and costs nothing in a scene without this part. The kernel
 // runs in two passes: a branch-free one over every row (the intact and debris laws are both
 // evaluated and the state selects, so the contact loop vectorises), then Eq. 9's log and pow only
-// for the few bonds whose trial forces leave a cheap inner ellipse (a log- and pow-free lower bound
-// of the envelope). Envelope resistances are compared
-// without division (Fs^2 R_rb^2 + M^2 R_sb^2 >= R_sb^2 R_rb^2), so a vanishing resistance at
-// Fn_b -> -R_tb cannot produce 0/0.
+// for the few bonds whose trial forces leave an inner ellipse (from a log- and pow-free lower bound
+// of the envelope). Envelope resistances are compared without division
+// (Fs^2 R_rb^2 + M^2 R_sb^2 >= R_sb^2 R_rb^2), so a vanishing resistance at Fn_b -> -R_tb cannot
+// produce 0/0.
 //
 // What a failed bond carries and how thick a bond is are run-time policies (bond_policies.hpp),
 // loop-invariant in the kernel.
