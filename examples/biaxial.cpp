@@ -111,9 +111,22 @@ int main(int argc, char** argv) {
         mhbs::require_in_closed("--frame-strain", frame_strain, 0.0, settings.max_strain);
         const bool quiet = args.has("quiet");
         const bool check_rate = args.has("check-rate");
+        const std::string check_knob = args.text("check-convergence", "");
+        const bool equilibrium = settings.loading == mhbs::protocol::loading_choice::equilibrium;
+        if (check_rate && equilibrium)
+            throw usage_error("--check-rate halves the constant strain rate; with --loading equilibrium use "
+                              "--check-convergence tolerance|increment");
+        if (!check_knob.empty() && !equilibrium)
+            throw usage_error("--check-convergence needs --loading equilibrium (a constant rate is checked by --check-rate)");
+        if (!check_knob.empty() && check_knob != "tolerance" && check_knob != "increment")
+            throw usage_error(fmt::format("--check-convergence must be 'tolerance' or 'increment', got '{}'", check_knob));
+        if (check_knob == "increment")  // the halved run must still satisfy its own checks
+            mhbs::require_in_open_closed("--strain-increment", 0.5 * settings.equilibrium.increment, 0.0, 0.01);
         mhbs::protocol::checkpoint_settings ck;
         if (args.has("checkpoint-every")) {
-            if (check_rate) throw usage_error("--checkpoint-every cannot be combined with --check-rate (two runs in one)");
+            if (check_rate || !check_knob.empty())
+                throw usage_error("--checkpoint-every cannot be combined with --check-rate or --check-convergence "
+                                  "(two runs in one)");
             ck.directory = out + "/checkpoints";
             ck.every_strain = args.number("checkpoint-every", 0.0);
             mhbs::require_in_open_closed("--checkpoint-every", ck.every_strain, 0.0, settings.max_strain);
@@ -123,7 +136,8 @@ int main(int argc, char** argv) {
             throw usage_error("--checkpoint-steps needs --checkpoint-every");
         }
         // The halving check shears the same specimen twice: fix the consolidation rate for both runs.
-        if (check_rate && settings.consolidation_rate == 0) settings.consolidation_rate = 2 * settings.strain_rate;
+        if ((check_rate || !check_knob.empty()) && settings.consolidation_rate == 0)
+            settings.consolidation_rate = 2 * settings.strain_rate;
         try {
             const auto first = run_one(settings, out, frame_strain, quiet, ck);
             if (check_rate) {
@@ -135,6 +149,22 @@ int main(int argc, char** argv) {
                 const auto second = run_one(half, half_out, frame_strain, quiet, {});
                 const auto check = mhbs::protocol::halving_check(first, second, settings.strain_rate);
                 check.to_json().save(out + "/rate_check.json");
+                fmt::print("{}\n", check.describe());
+            }
+            if (!check_knob.empty()) {
+                auto half = settings;
+                // "tolerance" halves both parts of it: the unbalanced force ratio and the stress error.
+                double& knob = check_knob == "tolerance" ? half.equilibrium.tolerance : half.equilibrium.increment;
+                const double value = knob;
+                knob *= 0.5;
+                if (check_knob == "tolerance") half.equilibrium.side_tolerance *= 0.5;
+                const std::string half_out = out + "/half_" + check_knob;
+                if (!quiet)
+                    fmt::print(stderr, "[check-convergence] the same specimen at {} {:.4g} into {}\n", check_knob, knob,
+                               half_out);
+                const auto second = run_one(half, half_out, frame_strain, quiet, {});
+                const auto check = mhbs::protocol::halving_check(first, second, value, check_knob);
+                check.to_json().save(out + "/convergence.json");
                 fmt::print("{}\n", check.describe());
             }
         } catch (const mhbs::invalid_parameter&) {

@@ -2,6 +2,7 @@
 // A header so that the fuzz harness (tests/fuzz) feeds hostile command lines through the same code.
 #pragma once
 
+#include <algorithm>
 #include <string>
 
 #include <fmt/format.h>
@@ -27,6 +28,22 @@ inline arguments make_arguments() {
             {"particles", "N", "number of discs; sets the specimen size at aspect 1:2 (default 1500)", false},
             {"void-ratio", "e", "target planar void ratio (0.19-1; default 0.27)", false},
             {"strain-rate", "1/s", "axial strain rate of the shear stage (default 0.0625; the source used 8.33e-4)", false},
+            {"loading", "constant_rate|equilibrium",
+             "shear driver: the platen at a constant --strain-rate (default), or by --strain-increment steps, each "
+             "held until the specimen is in equilibrium (docs/biaxial.md, 'Loading')", false},
+            {"strain-increment", "eps",
+             "equilibrium loading: axial strain per increment (0 < eps <= --sample-strain; default 1e-4)", false},
+            {"tolerance", "r",
+             "equilibrium loading: unbalanced force ratio that ends a relaxation (0 < r < 0.1; default 1e-4)", false},
+            {"side-tolerance", "f",
+             "equilibrium loading: largest unbalance of the side boundary (net force on the membrane "
+             "chains over their confining force; a servo wall's load error) "
+             "that ends a relaxation (0 < f < 0.5; default 0.005)", false},
+            {"platen-rate", "1/s",
+             "equilibrium loading: mean axial strain rate of the platen during a move (0 < r <= 100; default 0.0625)",
+             false},
+            {"max-relax-steps", "N",
+             "equilibrium loading: step cap of one relaxation, reported when reached (1 to 1e9; default 200000)", false},
             {"max-strain", "eps", "axial strain at which shearing stops (default 0.15)", false},
             {"consolidation-rate", "1/s",
              "largest platen strain rate while consolidating (default twice --strain-rate; fix it to keep one "
@@ -52,6 +69,10 @@ inline arguments make_arguments() {
             {"check-rate", "",
              "quasi-static check: run again at half the strain rate on the same specimen (out/half_rate) and "
              "compare peak and residual q (rate_check.json)", true},
+            {"check-convergence", "tolerance|increment",
+             "quasi-static check of the equilibrium loading: run again with half the tolerance (out/half_tolerance) "
+             "or half the increment (out/half_increment) on the same specimen and compare (convergence.json)",
+             false},
             {"side-walls", "membrane|rigid", "side boundary: flexible membranes (default) or rigid walls held at sigma_3", false},
             {"phase", "paper|signed", "phase-distance policy of the hydrate properties (default paper)", false},
             {"packing", "FILE", "read the specimen from a packing file instead of generating it", false},
@@ -99,6 +120,16 @@ inline mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
         s.time_step.mode = mhbs::time_step_mode::fixed;
         s.time_step.dt = a.number("dt", 0.0);
     }
+    s.loading = mhbs::protocol::loading_from(a.text("loading", "constant_rate"), "--loading");
+    auto& e = s.equilibrium;
+    e.increment = a.number("strain-increment", std::min(e.increment, s.sample_strain));
+    e.tolerance = a.number("tolerance", e.tolerance);
+    e.side_tolerance = a.number("side-tolerance", e.side_tolerance);
+    e.platen_rate = a.number("platen-rate", e.platen_rate);
+    e.max_relax_steps = a.integer("max-relax-steps", e.max_relax_steps);
+    if (s.loading != mhbs::protocol::loading_choice::equilibrium)
+        for (const char* knob : {"strain-increment", "tolerance", "side-tolerance", "platen-rate", "max-relax-steps"})
+            if (a.has(knob)) throw usage_error(fmt::format("--{} needs --loading equilibrium", knob));
     s.packing_file = a.text("packing", "");
     s.post_failure = mhbs::contact::post_failure_from(a.text("post-failure", "stiff_debris"), "--post-failure");
     s.thickness = mhbs::contact::bond_thickness_from(a.text("thickness", "bridge"), "--thickness");

@@ -23,6 +23,18 @@ expect_refused "--threads" --threads $((cores + 1))
 expect_refused "--threads" --threads -1
 expect_refused "--frame-strain" --max-strain 0.001 --frame-strain 0.005
 expect_refused "sample_strain" --max-strain 0.001 --sample-strain 0.002
+# The equilibrium driver's knobs: each refused out of its range, and without the driver.
+expect_refused "equilibrium.tolerance" --loading equilibrium --tolerance 0
+expect_refused "equilibrium.tolerance" --loading equilibrium --tolerance 0.5
+expect_refused "equilibrium.side_tolerance" --loading equilibrium --side-tolerance -1
+expect_refused "equilibrium.increment" --loading equilibrium --strain-increment 2e-4
+expect_refused "equilibrium.platen_rate" --loading equilibrium --platen-rate 0
+expect_refused "equilibrium.max_relax_steps" --loading equilibrium --max-relax-steps 0
+expect_refused "--tolerance needs --loading equilibrium" --tolerance 1e-4
+expect_refused "--loading" --loading slow
+expect_refused "--check-convergence" --check-convergence tolerance
+expect_refused "--check-convergence" --loading equilibrium --check-convergence rate
+expect_refused "--check-rate" --loading equilibrium --check-rate
 # --max-strain alone: frame and sample intervals and the start ramp shrink to fit.
 OMP_NUM_THREADS=1 "$biaxial" --particles 60 --strain-rate 2 --max-strain 0.0005 --threads 1 --quiet \
   --out "$dir/short" >"$dir/short.txt" 2>&1 || fail "--max-strain 0.0005 alone was refused: $(cat "$dir/short.txt")"

@@ -40,6 +40,7 @@ concept BiaxialBoundary = Boundary<B> && requires(B b, const B& cb, int side, bo
     { cb.bottom_load() } -> std::convertible_to<double>;
     { cb.platen_width(top) } -> std::convertible_to<double>;
     { cb.lateral_load(side) } -> std::convertible_to<double>;
+    { cb.side_unbalance() } -> std::convertible_to<double>;
     { cb.side_outline(side) };
     { cb.top_velocity() } -> std::convertible_to<double>;
     { b.set_top_velocity(0.0) };

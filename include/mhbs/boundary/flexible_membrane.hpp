@@ -192,6 +192,25 @@ public:
         return std::abs(f);
     }
 
+    /// How far the chains are from equilibrium, last step: the mean net force on a chain disc
+    /// (contacts, confining force, springs, platens; horizontal only at the two ends, which ride on
+    /// the platens) over the mean confining force on one. Zero for a membrane at rest. The lateral
+    /// load is no such measure: at rest it differs from sigma_3 H by the springs and the ends'
+    /// platen contacts (0.5 % at 6 % axial strain).
+    [[nodiscard]] double side_unbalance() const noexcept {
+        double net = 0, confining = 0;
+        for (int side = 0; side < 2; ++side) {
+            const chain& c = chains_[side];
+            const std::size_t n = c.x.size();
+            for (std::size_t k = 0; k < n; ++k) {
+                net += (k == 0 || k + 1 == n) ? std::abs(c.fx[k]) : std::hypot(c.fx[k], c.fy[k]);
+                const auto f = confining_on(side, k);
+                confining += std::hypot(f[0], f[1]);
+            }
+        }
+        return confining > 0 ? net / confining : 0.0;
+    }
+
     /// The membrane's own share of the lateral stress: the springs' resultant along the inward
     /// normals, relative to the confining forces (spec: below 1 % up to 15 % axial strain).
     [[nodiscard]] double internal_stress_ratio() const noexcept {

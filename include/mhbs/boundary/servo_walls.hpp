@@ -78,6 +78,13 @@ public:
     [[nodiscard]] double lateral_load(int side) const noexcept {
         return side == 0 ? -walls_.walls[left_wall].load_x : walls_.walls[right_wall].load_x;
     }
+    /// How far the walls are from their target, last step: the larger relative error of the two
+    /// lateral loads against sigma_3 H (a wall at rest carries exactly its target).
+    [[nodiscard]] double side_unbalance() const noexcept {
+        const double target = s_.confining * height();
+        return target > 0 ? std::max(std::abs(lateral_load(0) - target), std::abs(lateral_load(1) - target)) / target
+                          : 0.0;
+    }
     [[nodiscard]] double specimen_area() const noexcept { return (right() - left()) * height(); }
     [[nodiscard]] double mean_width() const noexcept { return right() - left(); }
     [[nodiscard]] double platen_width(bool) const noexcept { return right() - left(); }

@@ -25,7 +25,8 @@ public:
     json_object& object(const std::string& key, const json_object& v) { return raw(key, v.text(1)); }
     json_object& numbers(const std::string& key, const std::vector<double>& v) {
         std::string s = "[";
-        for (std::size_t k = 0; k < v.size(); ++k) s += fmt::format("{}{:.17g}", k ? ", " : "", v[k]);
+        for (std::size_t k = 0; k < v.size(); ++k)
+            s += fmt::format("{}{}", k ? ", " : "", std::isfinite(v[k]) ? fmt::format("{:.17g}", v[k]) : "null");
         return raw(key, s + "]");
     }
 

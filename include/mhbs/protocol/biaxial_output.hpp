@@ -108,6 +108,10 @@ public:
         };
         o.frame_strain = frame_strain_;
         o.frame = [this](const specimen_snapshot& s, const biaxial_result&) { write_frame(s); };  // no-op without frames
+        o.increment = [this, terminal](const increment_record& r, const biaxial_result& res) {
+            write_increment(r);
+            if (terminal.increment) terminal.increment(r, res);
+        };
         o.save = [this] { return save_state(); };
         o.restore = [this](std::string_view bytes, const biaxial_result& res) { restore_state(bytes, res); };
         return o;
@@ -132,6 +136,7 @@ public:
         if (!ar.done()) ar.fail("bytes are left after the result folder's state");
         open_logs();
         for (const auto& m : res.history) write_row(m);
+        for (const auto& r : res.increments) write_increment(r);
     }
 
     /// Disc colours of the deformation mosaic, assigned at O.
@@ -172,6 +177,12 @@ public:
             .boolean("bonds", s.bonds)
             .string("side_boundary", to_string(s.sides))
             .number("strain_rate", s.strain_rate)
+            .string("loading", to_string(s.loading))
+            .number("strain_increment", s.equilibrium.increment)
+            .number("tolerance", s.equilibrium.tolerance)
+            .number("side_tolerance", s.equilibrium.side_tolerance)
+            .number("platen_rate", s.equilibrium.platen_rate)
+            .integer("max_relax_steps", s.equilibrium.max_relax_steps)
             .number("max_strain", s.max_strain)
             .number("density_scaling", s.time_step.density_scaling)
             .string("dt_mode", s.time_step.mode == time_step_mode::automatic ? "auto" : "fixed")
@@ -215,6 +226,9 @@ public:
             .number("dt_crit", res.dt_crit)
             .integer("steps", res.steps)
             .integer("consolidation_steps", res.consolidation_steps)
+            .integer("increments", (long long)res.increments.size())
+            .integer("relax_steps", res.relax_steps)
+            .integer("capped_increments", res.capped_increments)
             .number("consolidation_error", res.consolidation_error)
             .number("consolidation_error_top", res.consolidation_error_top)
             .number("consolidation_error_bottom", res.consolidation_error_bottom)
@@ -246,7 +260,7 @@ public:
 private:
     std::string dir_;
     biaxial_settings settings_;
-    std::unique_ptr<io::csv_log> history_, timing_;
+    std::unique_ptr<io::csv_log> history_, timing_, increments_;
     std::optional<specimen_snapshot> peak_;
     picture_writer pictures_;
     chart_writer charts_;
@@ -265,6 +279,17 @@ private:
                                      "kinetic_energy", "dt"});
         timing_ = std::make_unique<io::csv_log>(dir_ + "/timing.csv",
                                                 std::vector<std::string>{"step", "eps_a", "wall_seconds"});
+        if (settings_.loading == loading_choice::equilibrium)
+            increments_ = std::make_unique<io::csv_log>(
+                dir_ + "/increments.csv",
+                std::vector<std::string>{"eps_begin", "eps_end", "step_begin", "move_steps", "relax_steps", "broken",
+                                         "unbalanced_ratio", "side_unbalance", "capped"});
+    }
+
+    void write_increment(const increment_record& r) {
+        if (!increments_) return;
+        increments_->row({r.eps_begin, r.eps_end, double(r.step_begin), double(r.move_steps), double(r.relax_steps),
+                          double(r.broken), r.error.unbalanced, r.error.sides, double(r.capped)});
     }
 
     void write_row(const biaxial_sample& m) {

@@ -36,6 +36,7 @@
 #include "mhbs/protocol/checkpoint.hpp"
 #include "mhbs/protocol/consolidation.hpp"
 #include "mhbs/protocol/initial_yield.hpp"
+#include "mhbs/protocol/loading.hpp"
 #include "mhbs/protocol/specimen_snapshot.hpp"
 #include "mhbs/scene/mh_biaxial.hpp"
 #include "mhbs/specimen/layered_compaction.hpp"
@@ -140,13 +141,21 @@ public:
                                     sim.critical().describe()));
         // A platen that covers a history row's strain in one step gives rows of nothing but start-up
         // (density scaling 1e12 sheared 200 discs by 2 % per step). Bonds only shorten dt later.
-        if (s_.strain_rate * sim.dt() > s_.sample_strain)
+        const bool equilibrium = s_.loading == loading_choice::equilibrium;
+        // A smooth move needs a few steps to be smooth: ten at least (the driver lands any shorter
+        // one on its target, and that is a jump).
+        const double move_rate = equilibrium ? s_.equilibrium.platen_rate : s_.strain_rate;
+        const double row_strain = equilibrium ? s_.equilibrium.increment : s_.sample_strain;
+        const double steps_needed = equilibrium ? 10.0 : 1.0;
+        if (steps_needed * move_rate * sim.dt() > row_strain)
             throw invalid_parameter(
-                "density_scaling", s_.time_step.density_scaling,
-                fmt::format("a value that leaves at least one step per history row: at dt = {:.3g} s the platen covers "
-                            "{:.3g} of axial strain a step, more than sample_strain = {:.3g}; lower the density scaling "
-                            "or the strain rate",
-                            sim.dt(), s_.strain_rate * sim.dt(), s_.sample_strain));
+                equilibrium ? "equilibrium.platen_rate" : "density_scaling",
+                equilibrium ? s_.equilibrium.platen_rate : s_.time_step.density_scaling,
+                fmt::format("a value that leaves at least {:g} step(s) per {}: at dt = {:.3g} s the platen covers {:.3g} "
+                            "of axial strain a step at {:.4g} 1/s, against {} = {:.3g}; lower the {}",
+                            steps_needed, equilibrium ? "move" : "history row", sim.dt(), move_rate * sim.dt(),
+                            move_rate, equilibrium ? "the strain increment" : "sample_strain", row_strain,
+                            equilibrium ? "platen rate or the density scaling" : "density scaling or the strain rate"));
         return proceed(sim, st, obs, ck, t_start);
     }
 
@@ -223,9 +232,13 @@ private:
         double next_sample = 0, next_frame = 0, next_checkpoint = 0;
         double frame_strain = 0;  // the observer's, fixed at the start of shear
         initial_yield yield{};
+        // The equilibrium driver's increment in progress (loading.hpp).
+        equilibrium_increment increment{};
+        std::int64_t increment_step0 = 0, increment_broken0 = 0;
         template <class Ar>
         void serialize(Ar& ar) {
             ar(started)(step0)(v_target)(ramp_time)(t_shear)(next_fixed)(next_sample)(next_frame)(next_checkpoint)(frame_strain)(yield);
+            ar(increment)(increment_step0)(increment_broken0);
         }
     };
 
@@ -315,17 +328,41 @@ private:
             res.inertial_number = s_.strain_rate * d50 * std::sqrt(rho / s_.confining);
             const double m50 = rho * std::numbers::pi * d50 * d50 / 4;
             res.inertial_number_source = s_.strain_rate * std::sqrt(m50 / s_.confining);
-            log("shear", fmt::format("strain rate {:.4g} 1/s (platen {:.3g} m/s), inertial number {:.3g}{}, to {:.1f} % "
-                                     "axial strain",
-                                     s_.strain_rate, s_.strain_rate * st.h0, res.inertial_number,
-                                     res.inertial_number < 1e-3 ? "" : " (>= 1e-3: not quasi-static)",
-                                     100 * s_.max_strain));
+            if (s_.loading == loading_choice::equilibrium) {
+                const auto& e = s_.equilibrium;
+                log("shear", fmt::format("equilibrium loading: increments of {:.3g} axial strain at a mean {:.4g} 1/s, "
+                                         "each held until the unbalanced force ratio < {:.3g} and the "
+                                         "side boundary's unbalance below {:.3g} % (at most {} steps), to {:.1f} % axial strain",
+                                         e.increment, e.platen_rate, e.tolerance, 100 * e.side_tolerance,
+                                         e.max_relax_steps, 100 * s_.max_strain));
+            } else {
+                log("shear", fmt::format("strain rate {:.4g} 1/s (platen {:.3g} m/s), inertial number {:.3g}{}, to {:.1f} % "
+                                         "axial strain",
+                                         s_.strain_rate, s_.strain_rate * st.h0, res.inertial_number,
+                                         res.inertial_number < 1e-3 ? "" : " (>= 1e-3: not quasi-static)",
+                                         100 * s_.max_strain));
+            }
             st.phase = run_phase::shearing;
         }
         // I < 1e-3 is necessary, not sufficient, for bonded specimens: their peak depends on the
         // platen speed well below it (the halving check of docs/calibration.md decides).
         shear(sim, st, obs, writes ? ck.every_strain : 0.0, checkpoint, t_start);
-        res.peak_in_ramp = res.peak_q > 0 && res.eps_a_at_peak <= s_.ramp_strain;
+        res.peak_in_ramp = s_.loading == loading_choice::constant_rate && res.peak_q > 0 &&
+                           res.eps_a_at_peak <= s_.ramp_strain;
+        if (s_.loading == loading_choice::equilibrium) {
+            std::int64_t relaxing = 0;
+            for (const auto& r : res.increments) relaxing += r.relax_steps;
+            log("shear", fmt::format("{} increments, {} shear steps of which {} held the platen still ({:.0f} per "
+                                     "increment); {} relaxations stopped at the cap of {} steps",
+                                     res.increments.size(), sim.step_count() - st.shear.step0, relaxing,
+                                     res.increments.empty() ? 0.0 : double(relaxing) / double(res.increments.size()),
+                                     res.capped_increments, s_.equilibrium.max_relax_steps));
+            if (res.capped_increments > 0)
+                warn_once("biaxial.relaxation_capped",
+                          fmt::format("{} of {} increments did not reach equilibrium within {} steps (increments.csv "
+                                      "lists them, capped = 1): raise --max-relax-steps or the tolerance",
+                                      res.capped_increments, res.increments.size(), s_.equilibrium.max_relax_steps));
+        }
         if (res.peak_in_ramp) {
             const auto message = fmt::format(
                 "the peak q ({:.4g} kPa at {:.3g} % axial strain) lies inside the platen's start ramp (the first "
@@ -416,6 +453,15 @@ private:
         return m;
     }
 
+    /// How far the held specimen is from equilibrium (loading.hpp).
+    equilibrium_error equilibrium_now(const biaxial_simulation& sim) const {
+        const auto& b = sim.boundary();
+        equilibrium_error e;
+        e.unbalanced = sim.unbalanced_force_ratio();
+        e.sides = b.side_unbalance();
+        return e;
+    }
+
     /// The shear stage from wherever st.shear stands; a checkpoint each time the axial strain grows
     /// by `checkpoint_strain` (0: none), taken at the top of the loop, between two steps.
     template <class Checkpoint>
@@ -425,11 +471,13 @@ private:
         auto& sh = st.shear;
         const double h0 = st.h0, a0 = st.a0;
         const double t0 = detail::clock_seconds();
+        const bool equilibrium = s_.loading == loading_choice::equilibrium;
         if (!sh.started) {
             sh.started = true;
             sh.step0 = sim.step_count();
             // The platen speeds up linearly over the first ramp_strain of the test: a sudden start sends
             // a stress wave through the stiff bonded specimen that breaks bonds no quasi-static test would.
+            // The equilibrium driver needs no ramp: each of its moves starts and ends at rest.
             sh.v_target = -s_.strain_rate * h0;
             sh.ramp_time = 2.0 * s_.ramp_strain / s_.strain_rate;
             sh.t_shear = sim.time();
@@ -441,20 +489,41 @@ private:
             sh.next_sample = s_.sample_strain;
             sh.frame_strain = obs.frame_strain;
             sh.next_frame = obs.frame_strain;
-            sh.yield = initial_yield(std::max(5 * s_.sample_strain, s_.ramp_strain));
+            sh.yield = initial_yield(std::max(5 * s_.sample_strain, equilibrium ? 0.0 : s_.ramp_strain));
             sh.next_checkpoint = checkpoint_strain;
+            if (equilibrium) start_increment(sim, st, 0.0);
         }
         const std::int64_t piece_step0 = sim.step_count();  // the rate of this piece of the run
         const double piece_fraction0 = (h0 - sim.boundary().height()) / h0 / s_.max_strain;
 
-        const std::array<std::pair<char, double>, 3> fixed{{{'C', 0.02}, {'D', 0.06}, {'E', 0.10}}};
         double last_report = t0;
+        auto report = [&](const biaxial_sample& m) {
+            const double now = detail::clock_seconds();
+            if (!obs.progress || now - last_report <= 1.0) return;
+            last_report = now;
+            const double fraction = m.eps_a / s_.max_strain;
+            const double rate = double(sim.step_count() - piece_step0) / std::max(now - t0, 1e-9);
+            const double done = fraction - piece_fraction0;  // of this piece, so a resumed run estimates right
+            const double left = done > 0 ? (now - t0) * (1 - fraction) / done : -1.0;
+            obs.progress("shear", fraction, m, rate, left);
+        };
         while (true) {
             const double eps = (h0 - sim.boundary().height()) / h0;
-            if (eps >= s_.max_strain) break;
-            if (checkpoint_strain > 0 && eps >= sh.next_checkpoint) {
-                while (sh.next_checkpoint <= eps) sh.next_checkpoint += checkpoint_strain;
+            // The equilibrium driver ends on a held specimen, after its last increment.
+            if (equilibrium ? sh.increment.done && eps >= s_.max_strain - strain_slack : eps >= s_.max_strain) break;
+            if (checkpoint_strain > 0 && eps + (equilibrium ? strain_slack : 0.0) >= sh.next_checkpoint &&
+                (!equilibrium || sh.increment.done)) {
+                while (sh.next_checkpoint <= eps + (equilibrium ? strain_slack : 0.0)) sh.next_checkpoint += checkpoint_strain;
                 checkpoint();
+            }
+            if (equilibrium) {
+                if (sh.increment.done) start_increment(sim, st, eps);
+                if (equilibrium_step(sim, st, obs)) {
+                    const bool at_row = sh.increment.x_end / h0 + strain_slack >= sh.next_sample;
+                    fixed_states(sim, st, obs, eps_of(sim, h0));
+                    if (at_row) report(take_row(sim, st, obs, t_start));
+                }
+                continue;
             }
             sim.set_bond_tag(eps);
             sim.boundary().set_top_velocity(sh.v_target * std::min(1.0, (sim.time() - sh.t_shear) / sh.ramp_time));
@@ -462,47 +531,10 @@ private:
             // O is drawn after the first step of shear (the platen has barely moved): forming bonds
             // rebuilt the contact list, whose force columns are filled again only by a step.
             if (sim.step_count() == sh.step0 + 1) snapshot('O', sim, res, obs);
-            const double eps_now = (h0 - sim.boundary().height()) / h0;
-            while (sh.next_fixed < fixed.size() && eps_now >= fixed[sh.next_fixed].second &&
-                   fixed[sh.next_fixed].second <= s_.max_strain + 1e-12) {
-                const biaxial_sample m = measure(sim, h0, a0);
-                res.states.push_back({fixed[sh.next_fixed].first, m.eps_a, m.q});
-                snapshot(fixed[sh.next_fixed].first, sim, res, obs);
-                ++sh.next_fixed;
-            }
+            const double eps_now = eps_of(sim, h0);
+            fixed_states(sim, st, obs, eps_now);
             if (eps_now + 1e-12 < sh.next_sample) continue;
-            sh.next_sample += s_.sample_strain;
-            biaxial_sample m = measure(sim, h0, a0);
-            const auto& prev = res.history.back();
-            const double broken_now = double(m.broken[0] + m.broken[1] + m.broken[2] + m.broken[3]);
-            const double broken_before = double(prev.broken[0] + prev.broken[1] + prev.broken[2] + prev.broken[3]);
-            m.breakage_rate = m.eps_a > prev.eps_a ? (broken_now - broken_before) / (m.eps_a - prev.eps_a) : 0.0;
-            m.wall_seconds = detail::clock_seconds() - t_start;
-            detail::check_contained(m, s_.confining);
-            res.history.push_back(m);
-            if (obs.sample) obs.sample(m, res);
-            if (obs.frame && sh.frame_strain > 0 && m.eps_a + 1e-12 >= sh.next_frame) {
-                while (sh.next_frame <= m.eps_a + 1e-12) sh.next_frame += sh.frame_strain;
-                obs.frame(take_snapshot('F', sim, m.eps_a), res);
-            }
-            if (sh.yield.add(m.eps_a, m.q)) {
-                res.states.push_back({'A', m.eps_a, m.q});
-                snapshot('A', sim, res, obs);
-            }
-            if (m.q > res.peak_q) {
-                res.peak_q = m.q;
-                res.eps_a_at_peak = m.eps_a;
-                snapshot('B', sim, res, obs);  // the observer keeps the latest peak
-            }
-            const double now = detail::clock_seconds();
-            if (obs.progress && now - last_report > 1.0) {
-                last_report = now;
-                const double fraction = m.eps_a / s_.max_strain;
-                const double rate = double(sim.step_count() - piece_step0) / std::max(now - t0, 1e-9);
-                const double done = fraction - piece_fraction0;  // of this piece, so a resumed run estimates right
-                const double left = done > 0 ? (now - t0) * (1 - fraction) / done : -1.0;
-                obs.progress("shear", fraction, m, rate, left);
-            }
+            report(take_row(sim, st, obs, t_start));
         }
         res.states.push_back({'B', res.eps_a_at_peak, res.peak_q});
         std::stable_sort(res.states.begin(), res.states.end(),
@@ -516,6 +548,106 @@ private:
                 ++count;
             }
         res.residual_q = count ? sum / count : 0.0;
+    }
+
+    /// The equilibrium driver lands each move on its target strain to rounding; rows, states and the
+    /// end of the test accept a strain this close below their mark.
+    static constexpr double strain_slack = 1e-9;
+
+    static double eps_of(const biaxial_simulation& sim, double h0) { return (h0 - sim.boundary().height()) / h0; }
+
+    /// Named states C, D, E once the strain has passed theirs.
+    void fixed_states(const biaxial_simulation& sim, run_state& st, const biaxial_observer& obs, double eps_now) const {
+        static constexpr std::array<std::pair<char, double>, 3> fixed{{{'C', 0.02}, {'D', 0.06}, {'E', 0.10}}};
+        auto& sh = st.shear;
+        while (sh.next_fixed < fixed.size() && eps_now + strain_slack >= fixed[sh.next_fixed].second &&
+               fixed[sh.next_fixed].second <= s_.max_strain + 1e-12) {
+            const biaxial_sample m = measure(sim, st.h0, st.a0);
+            st.res.states.push_back({fixed[sh.next_fixed].first, m.eps_a, m.q});
+            snapshot(fixed[sh.next_fixed].first, sim, st.res, obs);
+            ++sh.next_fixed;
+        }
+    }
+
+    /// A history row now, with frames and states A and B; returns it.
+    biaxial_sample take_row(const biaxial_simulation& sim, run_state& st, const biaxial_observer& obs,
+                            double t_start) const {
+        auto& res = st.res;
+        auto& sh = st.shear;
+        sh.next_sample += s_.sample_strain;
+        biaxial_sample m = measure(sim, st.h0, st.a0);
+        while (sh.next_sample <= m.eps_a + strain_slack) sh.next_sample += s_.sample_strain;
+        const auto& prev = res.history.back();
+        const double broken_now = double(m.broken[0] + m.broken[1] + m.broken[2] + m.broken[3]);
+        const double broken_before = double(prev.broken[0] + prev.broken[1] + prev.broken[2] + prev.broken[3]);
+        m.breakage_rate = m.eps_a > prev.eps_a ? (broken_now - broken_before) / (m.eps_a - prev.eps_a) : 0.0;
+        m.wall_seconds = detail::clock_seconds() - t_start;
+        detail::check_contained(m, s_.confining);
+        res.history.push_back(m);
+        if (obs.sample) obs.sample(m, res);
+        if (obs.frame && sh.frame_strain > 0 && m.eps_a + strain_slack >= sh.next_frame) {
+            while (sh.next_frame <= m.eps_a + strain_slack) sh.next_frame += sh.frame_strain;
+            obs.frame(take_snapshot('F', sim, m.eps_a), res);
+        }
+        if (sh.yield.add(m.eps_a, m.q)) {
+            res.states.push_back({'A', m.eps_a, m.q});
+            snapshot('A', sim, res, obs);
+        }
+        if (m.q > res.peak_q) {
+            res.peak_q = m.q;
+            res.eps_a_at_peak = m.eps_a;
+            snapshot('B', sim, res, obs);  // the observer keeps the latest peak
+        }
+        return m;
+    }
+
+    /// Starts the next increment of the equilibrium driver at axial strain `eps`: its target is the
+    /// next multiple of the increment, so rows land on the same strains in every run.
+    void start_increment(const biaxial_simulation& sim, run_state& st, double eps) const {
+        auto& sh = st.shear;
+        const auto& e = s_.equilibrium;
+        const double k = std::floor((eps + strain_slack) / e.increment) + 1;
+        const double target = std::min(k * e.increment, s_.max_strain);
+        // x is the platen's travel, eps h0.
+        sh.increment.start(eps * st.h0, target * st.h0, sim.time(), e.platen_rate * st.h0);
+        sh.increment_step0 = sim.step_count();
+        sh.increment_broken0 = std::int64_t(sim.bonds().broken_total());
+    }
+
+    /// One step of the equilibrium driver; true when the increment has ended (the specimen is held
+    /// in equilibrium, or its relaxation hit the cap).
+    bool equilibrium_step(biaxial_simulation& sim, run_state& st, const biaxial_observer& obs) const {
+        auto& sh = st.shear;
+        auto& inc = sh.increment;
+        auto& res = st.res;
+        const double h0 = st.h0;
+        if (inc.moving) {
+            const double travel = h0 - sim.boundary().height();
+            sim.boundary().set_top_velocity(-inc.velocity(sim.time(), sim.dt(), travel));
+            sim.set_bond_tag(travel / h0);
+            sim.step();
+            if (sim.step_count() == sh.step0 + 1) snapshot('O', sim, res, obs);
+            if (!inc.moving) sim.boundary().set_top_velocity(0.0);
+            return false;
+        }
+        // Bonds that break while the platen holds count at the strain of their increment.
+        sim.set_bond_tag(inc.x_end / h0);
+        sim.step();
+        ++res.relax_steps;
+        increment_record r;
+        bool capped = false;
+        if (!inc.hold_step(s_.equilibrium, [&] { return equilibrium_now(sim); }, r.error, capped)) return false;
+        r.eps_begin = inc.x_begin / h0;
+        r.eps_end = eps_of(sim, h0);
+        r.step_begin = sh.increment_step0;
+        r.relax_steps = inc.relax_steps;
+        r.move_steps = sim.step_count() - sh.increment_step0 - inc.relax_steps;
+        r.broken = std::int64_t(sim.bonds().broken_total()) - sh.increment_broken0;
+        r.capped = capped ? 1 : 0;
+        res.capped_increments += r.capped;
+        res.increments.push_back(r);
+        if (obs.increment) obs.increment(r, res);
+        return true;
     }
 };
 

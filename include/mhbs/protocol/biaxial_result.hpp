@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mhbs/hydrate/properties.hpp"
+#include "mhbs/protocol/loading.hpp"
 #include "mhbs/protocol/specimen_snapshot.hpp"
 
 namespace mhbs::protocol {
@@ -55,6 +56,9 @@ struct biaxial_result {
     mh_properties hydrate{};
     double bond_stiffness_min = 0, bond_stiffness_max = 0;
     bool peak_in_ramp = false;  // the peak came while the platen was still speeding up
+    std::vector<increment_record> increments;  // the equilibrium driver's increments (none at constant rate)
+    std::int64_t capped_increments = 0;        // of which hit the relaxation step cap
+    std::int64_t relax_steps = 0;              // shear steps spent holding the platen still
 
     /// Everything but `hydrate` (recomputed from the settings), for checkpoints.
     template <class Ar>
@@ -63,7 +67,7 @@ struct biaxial_result {
         ar(layer_void_ratios)(generation_void_ratio)(particles)(dt)(dt_crit)(steps)(consolidation_steps);
         ar(generation_steps)(wall_seconds)(inertial_number)(inertial_number_source)(consolidation_error);
         ar(consolidation_error_top)(consolidation_error_bottom)(consolidation_unbalanced)(bond_stiffness_min);
-        ar(bond_stiffness_max)(peak_in_ramp);
+        ar(bond_stiffness_max)(peak_in_ramp)(increments)(capped_increments)(relax_steps);
     }
 };
 
@@ -79,6 +83,8 @@ struct biaxial_observer {
     /// snapshot (state 'F'). Checked once per history row, so frames off cost nothing per step.
     double frame_strain = 0;
     std::function<void(const specimen_snapshot&, const biaxial_result&)> frame;
+    /// The equilibrium driver's increments, each when it ends (res.increments.back()).
+    std::function<void(const increment_record&, const biaxial_result&)> increment;
     /// Checkpoints: the observer's own state as bytes, stored with the run's, and its restoring.
     std::function<std::string()> save;
     std::function<void(std::string_view, const biaxial_result&)> restore;

@@ -10,6 +10,7 @@
 #include "mhbs/core/time_step.hpp"
 #include "mhbs/hydrate/envelope.hpp"
 #include "mhbs/hydrate/phase_distance.hpp"
+#include "mhbs/protocol/loading.hpp"
 #include "mhbs/specimen/layered_compaction.hpp"
 
 namespace mhbs::protocol {
@@ -48,6 +49,8 @@ struct biaxial_settings {
     double max_strain = 0.15;      // end of shear (axial strain)
     double sample_strain = 1.0e-4; // one history row per this much axial strain (resolves a peak at 0.02 %)
     double ramp_strain = 5.0e-4;   // the platen reaches full speed after this much axial strain
+    loading_choice loading = loading_choice::constant_rate;  // the shear driver (loading.hpp)
+    equilibrium_settings equilibrium{};                      // its knobs when loading = equilibrium
 
     time_step_settings time_step{};
     contact::linear_coulomb::parameters particle{};  // kn_p, ks_p, mu_p (Table 3)
@@ -74,6 +77,7 @@ struct biaxial_settings {
         ar(strain_rate)(max_strain)(sample_strain)(ramp_strain)(time_step)(particle)(rolling_beta)(l_cr)(beta_b);
         ar(l_min)(mu_b)(post_failure)(thickness)(order)(membrane_spring)(consolidation_tolerance);
         ar(unbalanced_tolerance)(consolidation_rate)(consolidation_max_steps)(platen_damping)(threads);
+        ar(loading)(equilibrium);
     }
 
     void validate() const {
@@ -85,7 +89,13 @@ struct biaxial_settings {
         require_in_open_closed("strain_rate", strain_rate, 0.0, 100.0, " 1/s");
         require_in_open_closed("max_strain", max_strain, 0.0, 0.5);
         require_in_open_closed("sample_strain", sample_strain, 0.0, max_strain);
-        require_in_half_open("ramp_strain", ramp_strain, 0.0, max_strain);
+        // The equilibrium driver has no start ramp: each of its moves starts and ends at rest.
+        if (loading == loading_choice::constant_rate) require_in_half_open("ramp_strain", ramp_strain, 0.0, max_strain);
+        if (loading == loading_choice::equilibrium) {
+            equilibrium.validate();
+            require_in_open_closed("equilibrium.increment", equilibrium.increment, 0.0, sample_strain,
+                                   " (at most sample_strain: a history row is taken at the end of an increment)");
+        }
         time_step.validate();
         particle.validate();
         require_in_open("rolling_beta", rolling_beta, 0.0, 2.0);
