@@ -1,0 +1,187 @@
+// convergence: the quasi-static check across result folders of one specimen run at different
+// settings (a constant-rate ladder, or the equilibrium driver's tolerance or increment halved).
+// Each folder after the first is compared with the one before it, as the next halving of a knob,
+// over the strain range both reached, with the tolerances of protocol/rate_check.hpp. Folders of
+// runs still going are read as far as their history goes.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "common/arguments.hpp"
+#include "common/run_main.hpp"
+#include "mhbs/io/json_object.hpp"
+#include "mhbs/io/svg_canvas.hpp"  // write_file_atomically
+#include "mhbs/measure/result_folder.hpp"
+#include "mhbs/protocol/rate_check.hpp"
+
+namespace {
+
+namespace m = mhbs::measure;
+namespace p = mhbs::protocol;
+
+const std::vector<std::string> history_columns{"step", "time", "eps_a", "sigma_1", "sigma_3", "q", "eps_v", "bonds_intact"};
+
+/// One folder as the check needs it: its rows, and from summary.json (when the run has finished)
+/// its settings, steps and wall time.
+struct run_folder {
+    std::string dir, label;
+    p::biaxial_result rows;  // history (eps_a, q, eps_v, bonds_intact, step), bonds_initial
+    bool finished = false;
+    double wall_seconds = NAN, shear_steps = NAN, relax_steps = NAN, capped = NAN, particles = NAN;
+};
+
+std::string describe_settings(const std::string& text) {
+    const auto loading = m::json_string(text, "inputs.loading").value_or("constant_rate");
+    if (loading == "equilibrium")
+        return fmt::format("equilibrium, tolerance {:g}, increment {:g}",
+                           m::json_number(text, "inputs.tolerance").value_or(NAN),
+                           m::json_number(text, "inputs.strain_increment").value_or(NAN));
+    return fmt::format("constant rate {:g} 1/s", m::json_number(text, "inputs.strain_rate").value_or(NAN));
+}
+
+run_folder read_run(const std::string& dir) {
+    run_folder r;
+    r.dir = dir;
+    r.label = std::filesystem::path(dir).filename().string();
+    for (const auto& row : m::detail::read_numeric_csv(dir + "/history.csv", history_columns)) {
+        p::biaxial_sample s;
+        s.step = std::int64_t(row[0]);
+        s.eps_a = row[2];
+        s.q = row[5];
+        s.eps_v = row[6];
+        s.bonds_intact = std::int64_t(row[7]);
+        r.rows.history.push_back(s);
+    }
+    if (r.rows.history.empty()) throw mhbs::invalid_parameter("result folder", fmt::format("'{}' has no history row", dir));
+    // Bonds formed: intact plus broken at O (bonds broken while consolidating count as broken).
+    r.rows.bonds_initial = r.rows.history.front().bonds_intact;
+    const std::string summary = dir + "/summary.json";
+    if (std::filesystem::exists(summary)) {
+        const auto text = m::detail::read_text(summary);
+        r.finished = true;
+        r.label += fmt::format(" ({})", describe_settings(text));
+        r.rows.bonds_initial = std::int64_t(m::json_number(text, "bonds_initial").value_or(double(r.rows.bonds_initial)));
+        r.wall_seconds = m::json_number(text, "wall_seconds").value_or(NAN);
+        r.shear_steps = m::json_number(text, "steps").value_or(NAN) - m::json_number(text, "consolidation_steps").value_or(NAN);
+        r.relax_steps = m::json_number(text, "relax_steps").value_or(0);
+        r.capped = m::json_number(text, "capped_increments").value_or(0);
+        r.particles = m::json_number(text, "particles").value_or(NAN);
+        r.rows.peak_in_ramp = m::json_string(text, "peak_in_ramp").value_or("") == "true";
+    }
+    return r;
+}
+
+/// The rows up to `end` of axial strain, with peak and residual (mean q over the last 2 % of
+/// strain, as the protocol's) over that range.
+p::biaxial_result up_to(const p::biaxial_result& full, double end) {
+    p::biaxial_result r;
+    r.bonds_initial = full.bonds_initial;
+    r.peak_in_ramp = full.peak_in_ramp;
+    for (const auto& s : full.history)
+        if (s.eps_a <= end + 1e-9) r.history.push_back(s);
+    for (const auto& s : r.history)
+        if (s.q > r.peak_q) r.peak_q = s.q, r.eps_a_at_peak = s.eps_a;
+    double sum = 0;
+    int count = 0;
+    for (const auto& s : r.history)
+        if (s.eps_a >= end - 0.02) sum += s.q, ++count;
+    r.residual_q = count ? sum / count : 0.0;
+    return r;
+}
+
+double value_at(const p::biaxial_result& r, double eps, double p::biaxial_sample::*field) {
+    if (r.history.empty() || r.history.back().eps_a + 1e-9 < eps) return NAN;
+    for (std::size_t k = 1; k < r.history.size(); ++k)
+        if (r.history[k].eps_a + 1e-9 >= eps) {
+            const auto &a = r.history[k - 1], &b = r.history[k];
+            const double w = b.eps_a > a.eps_a ? std::clamp((eps - a.eps_a) / (b.eps_a - a.eps_a), 0.0, 1.0) : 1.0;
+            return (1 - w) * a.*field + w * b.*field;
+        }
+    return r.history.back().*field;
+}
+
+std::string pct(double v, int digits = 1) { return std::isfinite(v) ? fmt::format("{:.{}f}", 100 * v, digits) : "-"; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return mhbs_examples::run_main("convergence", [&] {
+        std::vector<std::string> dirs;
+        std::string csv_path, json_path;
+        for (int k = 1; k < argc; ++k) {
+            const std::string a = argv[k];
+            if (a == "--help") {
+                fmt::print(
+                    "Usage: convergence [--csv FILE] [--json FILE] DIR DIR [DIR...]\n"
+                    "The quasi-static check across biaxial result folders of one specimen: each folder after the\n"
+                    "first is the next halving of a knob (strain rate, tolerance or increment) and is compared\n"
+                    "with the one before it over the strain range both reached: peak q (limit {:.0f} %), residual q\n"
+                    "(mean over the last 2 % of that range; limit {:.0f} %), broken share at 1 % and 5 % (limit {:.0f}\n"
+                    "points). Prints a table per run (peak, residual, eps_v at 5 and 10 %, broken share at 1 and\n"
+                    "5 %, steps, wall time); --csv writes it, --json writes each comparison.\n",
+                    100 * p::peak_tolerance, 100 * p::residual_tolerance, 100 * p::broken_share_tolerance);
+                return 0;
+            }
+            if (a == "--csv" || a == "--json") {
+                if (k + 1 >= argc) throw mhbs_examples::usage_error(fmt::format("{} needs a file name", a));
+                (a == "--csv" ? csv_path : json_path) = argv[++k];
+                continue;
+            }
+            if (a.rfind("--", 0) == 0) throw mhbs_examples::usage_error(fmt::format("unknown option {} (see --help)", a));
+            dirs.push_back(a);
+        }
+        if (dirs.size() < 2) throw mhbs_examples::usage_error("give two result folders or more (see --help)");
+        std::vector<run_folder> runs;
+        for (const auto& d : dirs) runs.push_back(read_run(d));
+
+        std::string csv =
+            "run,finished,eps_end,peak_q,eps_a_at_peak,residual_q,eps_v_5,eps_v_10,broken_1,broken_5,shear_steps,"
+            "relax_steps,capped,wall_seconds,change_peak,change_residual,change_broken_1,change_broken_5,passes\n";
+        fmt::print("| run | reached | peak q (kPa) at | residual q (kPa) | eps_v 5 % / 10 % | broken 1 % / 5 % | shear steps "
+                   "(holding) | wall (s) | against the run above |\n|---|---|---|---|---|---|---|---|---|\n");
+        std::vector<mhbs::io::json_object> checks;
+        for (std::size_t k = 0; k < runs.size(); ++k) {
+            const auto& r = runs[k];
+            // Each run's own numbers over its whole range; the comparison over the range both reached.
+            const auto own = up_to(r.rows, r.rows.history.back().eps_a);
+            const double ev5 = value_at(own, 0.05, &p::biaxial_sample::eps_v);
+            const double ev10 = value_at(own, 0.10, &p::biaxial_sample::eps_v);
+            const double b1 = p::broken_share_at(own, 0.01), b5 = p::broken_share_at(own, 0.05);
+            std::string against = "-";
+            p::halving_result h;
+            if (k > 0) {
+                const double end = std::min(runs[k - 1].rows.history.back().eps_a, r.rows.history.back().eps_a);
+                h = p::halving_check(up_to(runs[k - 1].rows, end), up_to(r.rows, end), 1.0, "knob");
+                against = fmt::format("to {:.2g} %: peak {} %, residual {} %, broken {} / {} points: {}", 100 * end,
+                                      pct(h.peak_change), pct(h.residual_change), pct(h.broken_change[0]),
+                                      pct(h.broken_change[1]), h.passes() ? "passes" : "FAILS");
+                auto j = h.to_json();
+                j.string("coarser", runs[k - 1].dir).string("finer", r.dir).number("strain_range_end", end);
+                checks.push_back(j);
+            }
+            fmt::print("| {} | {:.2f} %{} | {:.0f} at {:.2f} % | {:.0f} | {} / {} % | {} / {} % | {:.0f} ({:.0f}) | {:.0f} | {} |\n",
+                       r.label, 100 * r.rows.history.back().eps_a, r.finished ? "" : " (running)", own.peak_q / 1e3,
+                       100 * own.eps_a_at_peak, own.residual_q / 1e3, pct(ev5, 2), pct(ev10, 2), pct(b1), pct(b5),
+                       r.shear_steps, r.relax_steps, r.wall_seconds, against);
+            csv += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.0f},{:.0f},{:.0f},{:.1f},{},{},{},{},{}\n",
+                               r.dir, r.finished ? 1 : 0, own.history.back().eps_a, own.peak_q, own.eps_a_at_peak,
+                               own.residual_q, ev5, ev10, b1, b5, r.shear_steps, r.relax_steps, r.capped,
+                               r.wall_seconds, k ? fmt::format("{:.6g}", h.peak_change) : "",
+                               k ? fmt::format("{:.6g}", h.residual_change) : "",
+                               k ? fmt::format("{:.6g}", h.broken_change[0]) : "",
+                               k ? fmt::format("{:.6g}", h.broken_change[1]) : "", k ? (h.passes() ? "1" : "0") : "");
+        }
+        if (!csv_path.empty()) mhbs::io::write_file_atomically(csv_path, csv);
+        if (!json_path.empty()) {
+            std::string text = "[\n";
+            for (std::size_t k = 0; k < checks.size(); ++k) text += checks[k].text(1) + (k + 1 < checks.size() ? ",\n" : "\n");
+            mhbs::io::write_file_atomically(json_path, text + "]\n");
+        }
+        return 0;
+    });
+}
