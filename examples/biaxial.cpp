@@ -158,6 +158,7 @@ int main(int argc, char** argv) {
                 const double value = knob;
                 knob *= 0.5;
                 if (check_knob == "tolerance") half.equilibrium.side_tolerance *= 0.5;
+                if (check_knob == "increment") half.equilibrium.max_increment *= 0.5;  // the whole ladder
                 const std::string half_out = out + "/half_" + check_knob;
                 if (!quiet)
                     fmt::print(stderr, "[check-convergence] the same specimen at {} {:.4g} into {}\n", check_knob, knob,

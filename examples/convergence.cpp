@@ -123,7 +123,8 @@ int main(int argc, char** argv) {
                     "with the one before it over the strain range both reached: peak q (limit {:.0f} %), residual q\n"
                     "(mean over the last 2 % of that range; limit {:.0f} %), broken share at 1 % and 5 % (limit {:.0f}\n"
                     "points). Prints a table per run (peak, residual, eps_v at 5 and 10 %, broken share at 1 and\n"
-                    "5 %, steps, wall time); --csv writes it, --json writes each comparison.\n",
+                    "5 %, steps, wall time), then where the equilibrium driver's holds went (increments.csv);\n"
+                    "--csv writes the first table, --json each comparison.\n",
                     100 * p::peak_tolerance, 100 * p::residual_tolerance, 100 * p::broken_share_tolerance);
                 return 0;
             }
@@ -175,6 +176,46 @@ int main(int argc, char** argv) {
                                k ? fmt::format("{:.6g}", h.residual_change) : "",
                                k ? fmt::format("{:.6g}", h.broken_change[0]) : "",
                                k ? fmt::format("{:.6g}", h.broken_change[1]) : "", k ? (h.passes() ? "1" : "0") : "");
+        }
+        // Where the equilibrium driver's holds go: median and mean holding steps per increment by
+        // strain band (elastic, peak cascade, softening), from increments.csv.
+        const std::vector<double> bands{0, 5e-4, 2e-3, 0.01, 0.03, 0.06, 0.10, 0.15, 1.0};
+        bool header = false;
+        for (const auto& r : runs) {
+            const std::string file = r.dir + "/increments.csv";
+            if (!std::filesystem::exists(file)) continue;
+            const auto rows = m::detail::read_numeric_csv(
+                file, {"eps_begin", "eps_end", "step_begin", "move_steps", "relax_steps", "broken"});
+            if (!header) {
+                fmt::print("\nHolding steps per increment (median / mean; bonds broken) by axial strain band:\n\n| run |");
+                for (std::size_t b = 0; b + 2 < bands.size(); ++b) fmt::print(" {:g}-{:g} % |", 100 * bands[b], 100 * bands[b + 1]);
+                fmt::print(" moves (steps) |\n|---|");
+                for (std::size_t b = 0; b + 2 < bands.size(); ++b) fmt::print("---|");
+                fmt::print("---|\n");
+                header = true;
+            }
+            fmt::print("| {} |", std::filesystem::path(r.dir).filename().string());
+            std::vector<double> moves;
+            for (std::size_t b = 0; b + 2 < bands.size(); ++b) {
+                std::vector<double> holds;
+                double broken = 0;
+                for (const auto& row : rows)
+                    if (row[0] + 1e-12 >= bands[b] && row[0] + 1e-12 < bands[b + 1]) {
+                        holds.push_back(row[4]);
+                        broken += row[5];
+                        moves.push_back(row[3]);
+                    }
+                if (holds.empty()) {
+                    fmt::print(" - |");
+                    continue;
+                }
+                double mean = 0;
+                for (double h : holds) mean += h / double(holds.size());
+                std::nth_element(holds.begin(), holds.begin() + std::ptrdiff_t(holds.size() / 2), holds.end());
+                fmt::print(" {:.0f} / {:.0f}; {:.0f} |", holds[holds.size() / 2], mean, broken);
+            }
+            std::nth_element(moves.begin(), moves.begin() + std::ptrdiff_t(moves.size() / 2), moves.end());
+            fmt::print(" {:.0f} |\n", moves.empty() ? 0.0 : moves[moves.size() / 2]);
         }
         if (!csv_path.empty()) mhbs::io::write_file_atomically(csv_path, csv);
         if (!json_path.empty()) {

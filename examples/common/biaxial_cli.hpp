@@ -33,6 +33,9 @@ inline arguments make_arguments() {
              "held until the specimen is in equilibrium (docs/biaxial.md, 'Loading')", false},
             {"strain-increment", "eps",
              "equilibrium loading: axial strain per increment (0 < eps <= --sample-strain; default 1e-4)", false},
+            {"max-increment", "eps",
+             "equilibrium loading: increments double after each quiet one (fewer bonds broke than 1e-4 of "
+             "those formed) up to eps, and fall back to --strain-increment after any other (default: fixed)", false},
             {"tolerance", "r",
              "equilibrium loading: unbalanced force ratio that ends a relaxation (0 < r < 0.1; default 1e-4)", false},
             {"side-tolerance", "f",
@@ -123,12 +126,13 @@ inline mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
     s.loading = mhbs::protocol::loading_from(a.text("loading", "constant_rate"), "--loading");
     auto& e = s.equilibrium;
     e.increment = a.number("strain-increment", std::min(e.increment, s.sample_strain));
+    e.max_increment = a.number("max-increment", 0.0);
     e.tolerance = a.number("tolerance", e.tolerance);
     e.side_tolerance = a.number("side-tolerance", e.side_tolerance);
     e.platen_rate = a.number("platen-rate", e.platen_rate);
     e.max_relax_steps = a.integer("max-relax-steps", e.max_relax_steps);
     if (s.loading != mhbs::protocol::loading_choice::equilibrium)
-        for (const char* knob : {"strain-increment", "tolerance", "side-tolerance", "platen-rate", "max-relax-steps"})
+        for (const char* knob : {"strain-increment", "max-increment", "tolerance", "side-tolerance", "platen-rate", "max-relax-steps"})
             if (a.has(knob)) throw usage_error(fmt::format("--{} needs --loading equilibrium", knob));
     s.packing_file = a.text("packing", "");
     s.post_failure = mhbs::contact::post_failure_from(a.text("post-failure", "stiff_debris"), "--post-failure");

@@ -283,3 +283,36 @@ TEST_CASE("a run under the equilibrium driver resumes from its checkpoint bit fo
     CHECK(resumed.relax_steps == full.relax_steps);
     CHECK(resumed.steps == full.steps);
 }
+
+TEST_CASE("adaptive increments double after quiet ones and fall back after a cascade", "[protocol][equilibrium]") {
+    p::equilibrium_settings e;
+    e.increment = 1e-4;
+    CHECK(p::next_increment_size(e, 1e-4, 0, 10000) == 1e-4);  // no max_increment: fixed
+    e.max_increment = 4e-4;
+    // 10,000 bonds formed, quiet_share 1e-4: quiet means fewer than max(1, 1) = 1 bond broke.
+    CHECK(p::next_increment_size(e, 1e-4, 0, 10000) == 2e-4);
+    CHECK(p::next_increment_size(e, 2e-4, 0, 10000) == 4e-4);
+    CHECK(p::next_increment_size(e, 4e-4, 0, 10000) == 4e-4);  // capped at max_increment
+    CHECK(p::next_increment_size(e, 4e-4, 1, 10000) == 1e-4);  // one broke: back to the smallest
+    // 54,000 bonds: quiet below 5.4 bonds, so five breaks are still quiet, six are not.
+    CHECK(p::next_increment_size(e, 1e-4, 5, 54000) == 2e-4);
+    CHECK(p::next_increment_size(e, 2e-4, 6, 54000) == 1e-4);
+
+    // In a test: an unbonded specimen (no bond can break: every increment is quiet) takes
+    // increments of 1e-4, 2e-4, then 4e-4, each ending on the next multiple of its size, so on the
+    // grid of the smallest: 1, 2, 4, 8, 12, ..., 40 (1e-4); a row at each end.
+    auto s = small_test(false, 0.004);
+    s.equilibrium.max_increment = 4e-4;  // at most a tenth of max_strain
+    const auto r = p::biaxial_test(s).run();
+    REQUIRE(r.increments.size() == 12);
+    CHECK(r.increments[0].eps_end == Approx(1e-4).epsilon(1e-9));
+    CHECK(r.increments[1].eps_end == Approx(2e-4).epsilon(1e-9));  // the next multiple of 2e-4
+    CHECK(r.increments[2].eps_end == Approx(4e-4).epsilon(1e-9));
+    CHECK(r.increments[3].eps_end == Approx(8e-4).epsilon(1e-9));
+    CHECK(r.increments[4].eps_end == Approx(1.2e-3).epsilon(1e-9));
+    CHECK(r.increments.back().eps_end == Approx(4e-3).epsilon(1e-9));
+    CHECK(r.history.size() == r.increments.size() + 1);
+    auto bad = s;
+    bad.equilibrium.max_increment = 5e-5;  // below the increment
+    CHECK_THROWS_WITH(p::biaxial_test(bad), Catch::Contains("equilibrium.max_increment"));
+}

@@ -234,11 +234,12 @@ private:
         initial_yield yield{};
         // The equilibrium driver's increment in progress (loading.hpp).
         equilibrium_increment increment{};
+        double increment_size = 0;  // of the next increment (0: not yet chosen)
         std::int64_t increment_step0 = 0, increment_broken0 = 0;
         template <class Ar>
         void serialize(Ar& ar) {
             ar(started)(step0)(v_target)(ramp_time)(t_shear)(next_fixed)(next_sample)(next_frame)(next_checkpoint)(frame_strain)(yield);
-            ar(increment)(increment_step0)(increment_broken0);
+            ar(increment)(increment_size)(increment_step0)(increment_broken0);
         }
     };
 
@@ -606,8 +607,11 @@ private:
     void start_increment(const biaxial_simulation& sim, run_state& st, double eps) const {
         auto& sh = st.shear;
         const auto& e = s_.equilibrium;
-        const double k = std::floor((eps + strain_slack) / e.increment) + 1;
-        const double target = std::min(k * e.increment, s_.max_strain);
+        if (!(sh.increment_size > 0)) sh.increment_size = e.increment;
+        // The next multiple of the increment's size: sizes are powers of two of the smallest, so
+        // every target lies on the grid of the smallest.
+        const double k = std::floor((eps + strain_slack) / sh.increment_size) + 1;
+        const double target = std::min(k * sh.increment_size, s_.max_strain);
         // x is the platen's travel, eps h0.
         sh.increment.start(eps * st.h0, target * st.h0, sim.time(), e.platen_rate * st.h0);
         sh.increment_step0 = sim.step_count();
@@ -646,6 +650,7 @@ private:
         r.capped = capped ? 1 : 0;
         res.capped_increments += r.capped;
         res.increments.push_back(r);
+        sh.increment_size = next_increment_size(s_.equilibrium, sh.increment_size, r.broken, res.bonds_initial);
         if (obs.increment) obs.increment(r, res);
         return true;
     }

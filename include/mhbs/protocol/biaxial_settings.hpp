@@ -1,6 +1,7 @@
 // Inputs of the biaxial test protocol (spec section 8), validated before any work.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
@@ -95,6 +96,9 @@ struct biaxial_settings {
             equilibrium.validate();
             require_in_open_closed("equilibrium.increment", equilibrium.increment, 0.0, sample_strain,
                                    " (at most sample_strain: a history row is taken at the end of an increment)");
+            if (equilibrium.max_increment != 0)
+                require_in_closed("equilibrium.max_increment", equilibrium.max_increment, equilibrium.increment,
+                                  std::min(0.01, 0.1 * max_strain), " (at most a tenth of max_strain)");
         }
         time_step.validate();
         particle.validate();

@@ -43,7 +43,10 @@ inline loading_choice loading_from(const std::string& name, const std::string& o
 /// The knobs of the equilibrium driver. Halving `tolerance` or `increment` is its quasi-static
 /// check (spec section 10); the others set how fast it gets there.
 struct equilibrium_settings {
-    double increment = 1.0e-4;         // axial strain per increment
+    double increment = 1.0e-4;         // axial strain per increment (the first, and the smallest)
+    double max_increment = 0;          // > increment: increments double after each quiet one, up to this
+                                       // (0: every increment is `increment`)
+    double quiet_share = 1.0e-4;       // quiet: fewer bonds broke than this share of those formed (and < 1)
     double tolerance = 1.0e-4;         // unbalanced force ratio at which a relaxation ends
     double side_tolerance = 5.0e-3;  // side boundary's unbalance (boundary side_unbalance())
     double platen_rate = 0.0625;       // mean axial strain rate of a move (1/s)
@@ -52,11 +55,13 @@ struct equilibrium_settings {
 
     template <class Ar>
     void serialize(Ar& ar) {
-        ar(increment)(tolerance)(side_tolerance)(platen_rate)(max_relax_steps)(check_every);
+        ar(increment)(max_increment)(quiet_share)(tolerance)(side_tolerance)(platen_rate)(max_relax_steps)(check_every);
     }
 
     void validate() const {
         require_in_open_closed("equilibrium.increment", increment, 0.0, 0.01);
+        if (max_increment != 0) require_in_closed("equilibrium.max_increment", max_increment, increment, 0.01);
+        require_in_half_open("equilibrium.quiet_share", quiet_share, 0.0, 1.0);
         require_in_open("equilibrium.tolerance", tolerance, 0.0, 0.1);
         require_in_open("equilibrium.side_tolerance", side_tolerance, 0.0, 0.5);
         require_in_open_closed("equilibrium.platen_rate", platen_rate, 0.0, 100.0, " 1/s");
@@ -64,6 +69,17 @@ struct equilibrium_settings {
         require_in_closed("equilibrium.check_every", double(check_every), 1.0, 10000.0);
     }
 };
+
+/// The next increment's size: twice the last one after a quiet increment (fewer bonds broke than
+/// quiet_share of those formed, and at most none when that share is below one bond), up to
+/// max_increment; the smallest after any other. Cascades are thus crossed in small steps, the
+/// elastic and the quiet softening stretches in large ones.
+[[nodiscard]] inline double next_increment_size(const equilibrium_settings& s, double last, std::int64_t broken,
+                                                std::int64_t bonds_formed) noexcept {
+    if (!(s.max_increment > s.increment)) return s.increment;
+    const bool quiet = double(broken) < std::max(1.0, s.quiet_share * double(bonds_formed));
+    return quiet ? std::min(2.0 * last, s.max_increment) : s.increment;
+}
 
 /// Platen speed of a smooth move, as a fraction of its mean speed, at tau = elapsed / duration in
 /// [0, 1]: 2 sin^2(pi tau), zero speed and zero acceleration at both ends, integral 1 over the move.
