@@ -45,6 +45,9 @@ inline arguments make_arguments() {
             {"platen-rate", "1/s",
              "equilibrium loading: mean axial strain rate of the platen during a move (0 < r <= 100; default 0.0625)",
              false},
+            {"move", "platen|affine",
+             "equilibrium loading: a move drives the top platen alone (default), or the platen and an affine "
+             "vertical velocity field through the specimen", false},
             {"max-relax-steps", "N",
              "equilibrium loading: step cap of one relaxation, reported when reached (1 to 1e9; default 200000)", false},
             {"max-strain", "eps", "axial strain at which shearing stops (default 0.15)", false},
@@ -131,8 +134,12 @@ inline mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
     e.side_tolerance = a.number("side-tolerance", e.side_tolerance);
     e.platen_rate = a.number("platen-rate", e.platen_rate);
     e.max_relax_steps = a.integer("max-relax-steps", e.max_relax_steps);
+    const std::string move = a.text("move", "platen");
+    if (move == "platen") e.move = mhbs::protocol::move_choice::platen;
+    else if (move == "affine") e.move = mhbs::protocol::move_choice::affine;
+    else throw usage_error(fmt::format("--move must be 'platen' or 'affine', got '{}'", move));
     if (s.loading != mhbs::protocol::loading_choice::equilibrium)
-        for (const char* knob : {"strain-increment", "max-increment", "tolerance", "side-tolerance", "platen-rate", "max-relax-steps"})
+        for (const char* knob : {"strain-increment", "max-increment", "move", "tolerance", "side-tolerance", "platen-rate", "max-relax-steps"})
             if (a.has(knob)) throw usage_error(fmt::format("--{} needs --loading equilibrium", knob));
     s.packing_file = a.text("packing", "");
     s.post_failure = mhbs::contact::post_failure_from(a.text("post-failure", "stiff_debris"), "--post-failure");

@@ -316,3 +316,23 @@ TEST_CASE("adaptive increments double after quiet ones and fall back after a cas
     bad.equilibrium.max_increment = 5e-5;  // below the increment
     CHECK_THROWS_WITH(p::biaxial_test(bad), Catch::Contains("equilibrium.max_increment"));
 }
+
+TEST_CASE("an affine move reaches the same equilibrium as a platen move, after shorter holds", "[protocol][equilibrium]") {
+    // Elastic stretch of a bonded specimen (no bond breaks before 3e-4 here): the held states
+    // differ only within the tolerance's bound of the secant test above (0.47 % at this size), and
+    // the affine field spares the hold the stress wave that a platen-only move sends from the top.
+    auto s = small_test(true, 3e-4);
+    const auto platen = p::biaxial_test(s).run();
+    s.equilibrium.move = p::move_choice::affine;
+    const auto affine = p::biaxial_test(s).run();
+    REQUIRE(platen.increments.size() == 3);
+    REQUIRE(affine.increments.size() == 3);
+    const auto& a = platen.history.back();
+    const auto& b = affine.history.back();
+    CHECK(a.broken[0] + a.broken[1] + a.broken[2] + a.broken[3] == 0);
+    CHECK(b.broken[0] + b.broken[1] + b.broken[2] + b.broken[3] == 0);
+    INFO("q " << a.q << " (platen) against " << b.q << " (affine); holds " << platen.relax_steps << " against "
+              << affine.relax_steps);
+    CHECK(std::abs(a.q - b.q) / a.q < 0.0047);
+    CHECK(affine.relax_steps < platen.relax_steps);
+}

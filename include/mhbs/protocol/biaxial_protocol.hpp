@@ -618,6 +618,22 @@ private:
         sh.increment_broken0 = std::int64_t(sim.bonds().broken_total());
     }
 
+    /// Sets the platen's velocity; under the affine move, every disc's vertical velocity changes
+    /// with it in proportion to its height above the bottom platen, so the specimen follows the
+    /// platen at once instead of through a stress wave from the top (the discs keep whatever they
+    /// had beyond the affine field, and contacts see the affine shear through their velocities).
+    void set_platen_velocity(biaxial_simulation& sim, double v) const {
+        auto& b = sim.boundary();
+        if (s_.equilibrium.move == move_choice::affine) {
+            const double change = v - b.top_velocity(), bottom = b.bottom(), height = b.height();
+            auto& pt = sim.particles();
+            using S = typename biaxial_simulation::scalar;
+            for (std::size_t k = 0; k < pt.size(); ++k)
+                pt.vy[k] += S(change * (double(pt.y[k]) - bottom) / height);
+        }
+        b.set_top_velocity(v);
+    }
+
     /// One step of the equilibrium driver; true when the increment has ended (the specimen is held
     /// in equilibrium, or its relaxation hit the cap).
     bool equilibrium_step(biaxial_simulation& sim, run_state& st, const biaxial_observer& obs) const {
@@ -627,11 +643,11 @@ private:
         const double h0 = st.h0;
         if (inc.moving) {
             const double travel = h0 - sim.boundary().height();
-            sim.boundary().set_top_velocity(-inc.velocity(sim.time(), sim.dt(), travel));
+            set_platen_velocity(sim, -inc.velocity(sim.time(), sim.dt(), travel));
             sim.set_bond_tag(travel / h0);
             sim.step();
             if (sim.step_count() == sh.step0 + 1) snapshot('O', sim, res, obs);
-            if (!inc.moving) sim.boundary().set_top_velocity(0.0);
+            if (!inc.moving) set_platen_velocity(sim, 0.0);
             return false;
         }
         // Bonds that break while the platen holds count at the strain of their increment.

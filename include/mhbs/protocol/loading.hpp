@@ -40,6 +40,12 @@ inline loading_choice loading_from(const std::string& name, const std::string& o
     throw invalid_parameter(option, fmt::format("must be 'constant_rate' or 'equilibrium', got '{}'", name));
 }
 
+/// How a move drives the specimen: the top platen alone, or the platen with an affine vertical
+/// velocity field through the specimen (loading.hpp's header).
+enum class move_choice { platen, affine };
+
+inline const char* to_string(move_choice m) noexcept { return m == move_choice::platen ? "platen" : "affine"; }
+
 /// The knobs of the equilibrium driver. Halving `tolerance` or `increment` is its quasi-static
 /// check (spec section 10); the others set how fast it gets there.
 struct equilibrium_settings {
@@ -52,10 +58,12 @@ struct equilibrium_settings {
     double platen_rate = 0.0625;       // mean axial strain rate of a move (1/s)
     std::int64_t max_relax_steps = 200000;  // cap per increment (reported when reached)
     int check_every = 10;              // steps between two equilibrium checks while relaxing
+    move_choice move = move_choice::platen;
 
     template <class Ar>
     void serialize(Ar& ar) {
         ar(increment)(max_increment)(quiet_share)(tolerance)(side_tolerance)(platen_rate)(max_relax_steps)(check_every);
+        ar(move);
     }
 
     void validate() const {
