@@ -76,6 +76,8 @@ run_folder read_run(const std::string& dir) {
     return r;
 }
 
+constexpr double residual_from = 0.05;
+
 /// The rows up to `end` of axial strain, with peak and residual (mean q over the last 2 % of
 /// strain, as the protocol's) over that range.
 p::biaxial_result up_to(const p::biaxial_result& full, double end) {
@@ -90,8 +92,15 @@ p::biaxial_result up_to(const p::biaxial_result& full, double end) {
     int count = 0;
     for (const auto& s : r.history)
         if (s.eps_a >= end - 0.02) sum += s.q, ++count;
-    r.residual_q = count ? sum / count : 0.0;
+    // A residual is the end of a test's softening: none before 5 % of axial strain.
+    r.residual_q = count && end >= residual_from - 1e-9 ? sum / count : NAN;
     return r;
+}
+
+/// The check without the residual where neither run reached residual_from.
+bool passes(const p::halving_result& h) {
+    const bool residual = !std::isfinite(h.residual_fast) || h.residual_passes();
+    return h.peak_passes() && h.broken_passes() && residual && !h.peak_in_ramp;
 }
 
 double value_at(const p::biaxial_result& r, double eps, double p::biaxial_sample::*field) {
@@ -121,9 +130,9 @@ int main(int argc, char** argv) {
                     "The quasi-static check across biaxial result folders of one specimen: each folder after the\n"
                     "first is the next halving of a knob (strain rate, tolerance or increment) and is compared\n"
                     "with the one before it over the strain range both reached: peak q (limit {:.0f} %), residual q\n"
-                    "(mean over the last 2 % of that range; limit {:.0f} %), broken share at 1 % and 5 % (limit {:.0f}\n"
-                    "points). Prints a table per run (peak, residual, eps_v at 5 and 10 %, broken share at 1 and\n"
-                    "5 %, steps, wall time), then where the equilibrium driver's holds went (increments.csv);\n"
+                    "(mean over the last 2 % of that range, where it ends at 5 % or beyond; limit {:.0f} %), broken\n"
+                    "share at 1 % and 5 % (limit {:.0f} points). Prints a table per run (peak, residual,\n"
+                    "eps_v at 5 and 10 %, broken share at 1 and 5 %, steps, wall time), then where the equilibrium driver's holds went (increments.csv);\n"
                     "--csv writes the first table, --json each comparison.\n",
                     100 * p::peak_tolerance, 100 * p::residual_tolerance, 100 * p::broken_share_tolerance);
                 return 0;
@@ -160,14 +169,16 @@ int main(int argc, char** argv) {
                 h = p::halving_check(up_to(runs[k - 1].rows, end), up_to(r.rows, end), 1.0, "knob");
                 against = fmt::format("to {:.2g} %: peak {} %, residual {} %, broken {} / {} points: {}", 100 * end,
                                       pct(h.peak_change), pct(h.residual_change), pct(h.broken_change[0]),
-                                      pct(h.broken_change[1]), h.passes() ? "passes" : "FAILS");
+                                      pct(h.broken_change[1]), passes(h) ? "passes" : "FAILS");
                 auto j = h.to_json();
                 j.string("coarser", runs[k - 1].dir).string("finer", r.dir).number("strain_range_end", end);
                 checks.push_back(j);
             }
-            fmt::print("| {} | {:.2f} %{} | {:.0f} at {:.2f} % | {:.0f} | {} / {} % | {} / {} % | {:.0f} ({:.0f}) | {:.0f} | {} |\n",
+            fmt::print("| {} | {:.2f} %{} | {:.0f} at {:.2f} % | {} | {} / {} % | {} / {} % | {:.0f} ({:.0f}) | {:.0f} | {} |\n",
                        r.label, 100 * r.rows.history.back().eps_a, r.finished ? "" : " (running)", own.peak_q / 1e3,
-                       100 * own.eps_a_at_peak, own.residual_q / 1e3, pct(ev5, 2), pct(ev10, 2), pct(b1), pct(b5),
+                       100 * own.eps_a_at_peak,
+                       std::isfinite(own.residual_q) ? fmt::format("{:.0f}", own.residual_q / 1e3) : "-", pct(ev5, 2),
+                       pct(ev10, 2), pct(b1), pct(b5),
                        r.shear_steps, r.relax_steps, r.wall_seconds, against);
             csv += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.0f},{:.0f},{:.0f},{:.1f},{},{},{},{},{}\n",
                                r.dir, r.finished ? 1 : 0, own.history.back().eps_a, own.peak_q, own.eps_a_at_peak,
@@ -175,7 +186,7 @@ int main(int argc, char** argv) {
                                r.wall_seconds, k ? fmt::format("{:.6g}", h.peak_change) : "",
                                k ? fmt::format("{:.6g}", h.residual_change) : "",
                                k ? fmt::format("{:.6g}", h.broken_change[0]) : "",
-                               k ? fmt::format("{:.6g}", h.broken_change[1]) : "", k ? (h.passes() ? "1" : "0") : "");
+                               k ? fmt::format("{:.6g}", h.broken_change[1]) : "", k ? (passes(h) ? "1" : "0") : "");
         }
         // Where the equilibrium driver's holds go: median and mean holding steps per increment by
         // strain band (elastic, peak cascade, softening), from increments.csv.
