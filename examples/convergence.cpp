@@ -38,9 +38,14 @@ struct run_folder {
 std::string describe_settings(const std::string& text) {
     const auto loading = m::json_string(text, "inputs.loading").value_or("constant_rate");
     if (loading == "equilibrium")
-        return fmt::format("equilibrium, tolerance {:g}, increment {:g}",
+    {
+        const double max_increment = m::json_number(text, "inputs.max_increment").value_or(0);
+        return fmt::format("equilibrium, tolerance {:g}, increment {:g}{}{}",
                            m::json_number(text, "inputs.tolerance").value_or(NAN),
-                           m::json_number(text, "inputs.strain_increment").value_or(NAN));
+                           m::json_number(text, "inputs.strain_increment").value_or(NAN),
+                           max_increment > 0 ? fmt::format(" to {:g}", max_increment) : "",
+                           m::json_string(text, "inputs.move").value_or("platen") == "affine" ? ", affine" : "");
+    }
     return fmt::format("constant rate {:g} 1/s", m::json_number(text, "inputs.strain_rate").value_or(NAN));
 }
 

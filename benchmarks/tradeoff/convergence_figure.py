@@ -7,6 +7,7 @@ Each panel argument: a title, the largest axial strain shown (a fraction, e.g. 0
 folders (each with history.csv), optionally labelled."""
 import csv
 import sys
+import textwrap
 
 import matplotlib
 
@@ -40,8 +41,9 @@ def main(argv):
         ax.set_ylabel("q (kPa)")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
+    lines = textwrap.wrap(title, 110)
+    fig.suptitle("\n".join(lines), fontsize=10)
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.012 * (len(lines) + 1) * 4 / len(panels)))
     fig.savefig(out, dpi=110)
     return 0
 

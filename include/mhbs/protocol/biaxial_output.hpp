@@ -179,6 +179,8 @@ public:
             .number("strain_rate", s.strain_rate)
             .string("loading", to_string(s.loading))
             .number("strain_increment", s.equilibrium.increment)
+            .number("max_increment", s.equilibrium.max_increment)
+            .string("move", to_string(s.equilibrium.move))
             .number("tolerance", s.equilibrium.tolerance)
             .number("side_tolerance", s.equilibrium.side_tolerance)
             .number("platen_rate", s.equilibrium.platen_rate)
