@@ -1,4 +1,5 @@
-// Umbrella of the biaxial test protocol: settings, runner, output folder, pictures, rate check.
+// Umbrella of the biaxial test protocol: settings, loading drivers, runner, output folder, pictures,
+// rate check.
 #pragma once
 
 #include "mhbs/protocol/biaxial_output.hpp"
@@ -9,5 +10,6 @@
 #include "mhbs/protocol/checkpoint.hpp"
 #include "mhbs/protocol/consolidation.hpp"
 #include "mhbs/protocol/initial_yield.hpp"
+#include "mhbs/protocol/loading.hpp"
 #include "mhbs/protocol/rate_check.hpp"
 #include "mhbs/protocol/specimen_snapshot.hpp"
