@@ -120,8 +120,6 @@ int main(int argc, char** argv) {
             throw usage_error("--check-convergence needs --loading equilibrium (a constant rate is checked by --check-rate)");
         if (!check_knob.empty() && check_knob != "tolerance" && check_knob != "increment")
             throw usage_error(fmt::format("--check-convergence must be 'tolerance' or 'increment', got '{}'", check_knob));
-        if (check_knob == "increment")  // the halved run must still satisfy its own checks
-            mhbs::require_in_open_closed("--strain-increment", 0.5 * settings.equilibrium.increment, 0.0, 0.01);
         mhbs::protocol::checkpoint_settings ck;
         if (args.has("checkpoint-every")) {
             if (check_rate || !check_knob.empty())

@@ -108,8 +108,9 @@ pull_result pull_chain(int bonds, double increment) {
     for (int k = 1; k < 10000 && sim.intact_bonds() == std::size_t(intact); ++k) {
         r.u_before = u;
         r.force_before = tension;
-        // 2 mm/s mean: the finest move (0.48 um in 1,200 steps) peaks at 163 m/s^2, 12 N of inertia on
-        // a 0.0735 kg disc against R_tb = 15 kN. A move far faster than the chain's period would
+        // 2 mm/s mean: the finest move (0.48 um in 1,210 steps of 0.2 us, T = 242 us) has the speed
+        // (d / T)(1 - cos 2 pi t / T), so its acceleration peaks at 2 pi d / T^2 = 52 m/s^2: 3.8 N of
+        // inertia on a 0.0735 kg disc against R_tb = 15 kN. A move far faster than the chain's period would
         // break a bond early whatever the hold after it.
         inc.start(u, k * increment, sim.time(), 2e-3);
         while (!inc.done) {
@@ -189,7 +190,7 @@ TEST_CASE("under the equilibrium driver every row is taken on a specimen within 
     auto s = small_test(false, 0.002);
     const auto r = p::biaxial_test(s).run();
     REQUIRE(r.increments.size() == 20);  // 0.002 / 1e-4
-    CHECK(r.capped_increments == 0);
+    CHECK(r.capped_increments() == 0);
     for (const auto& inc : r.increments) {
         CHECK(inc.error.unbalanced < s.equilibrium.tolerance);
         CHECK(inc.error.sides < s.equilibrium.side_tolerance);
@@ -202,7 +203,7 @@ TEST_CASE("under the equilibrium driver every row is taken on a specimen within 
         CHECK(r.history[k].unbalanced_ratio < s.equilibrium.tolerance);
         CHECK(std::abs(r.history[k].sigma_3 - s.confining) < 0.02 * s.confining);  // the membranes hold sigma_3
     }
-    CHECK(r.relax_steps > 0);
+    CHECK(r.relax_steps() > 0);
     CHECK_FALSE(r.peak_in_ramp);  // no ramp under this driver
 }
 
@@ -244,7 +245,7 @@ TEST_CASE("a relaxation that hits its step cap is counted, listed and warned abo
     mhbs::scoped_warning_sink sink([&](std::string_view m) { warned = std::string(m); });
     const auto r = p::biaxial_test(s).run();
     REQUIRE(r.increments.size() == 5);
-    CHECK(r.capped_increments == 5);
+    CHECK(r.capped_increments() == 5);
     for (const auto& inc : r.increments) {
         CHECK(inc.capped == 1);
         CHECK(inc.relax_steps == 30);
@@ -280,7 +281,7 @@ TEST_CASE("a run under the equilibrium driver resumes from its checkpoint bit fo
     }
     REQUIRE(resumed.increments.size() == full.increments.size());
     CHECK(resumed.increments.back().relax_steps == full.increments.back().relax_steps);
-    CHECK(resumed.relax_steps == full.relax_steps);
+    CHECK(resumed.relax_steps() == full.relax_steps());
     CHECK(resumed.steps == full.steps);
 }
 
@@ -331,8 +332,8 @@ TEST_CASE("an affine move reaches the same equilibrium as a platen move, after s
     const auto& b = affine.history.back();
     CHECK(a.broken[0] + a.broken[1] + a.broken[2] + a.broken[3] == 0);
     CHECK(b.broken[0] + b.broken[1] + b.broken[2] + b.broken[3] == 0);
-    INFO("q " << a.q << " (platen) against " << b.q << " (affine); holds " << platen.relax_steps << " against "
-              << affine.relax_steps);
+    INFO("q " << a.q << " (platen) against " << b.q << " (affine); holds " << platen.relax_steps() << " against "
+              << affine.relax_steps());
     CHECK(std::abs(a.q - b.q) / a.q < 0.0047);
-    CHECK(affine.relax_steps < platen.relax_steps);
+    CHECK(affine.relax_steps() < platen.relax_steps());
 }

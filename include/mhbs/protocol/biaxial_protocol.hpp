@@ -234,7 +234,7 @@ private:
         initial_yield yield{};
         // The equilibrium driver's increment in progress (loading.hpp).
         equilibrium_increment increment{};
-        double increment_size = 0;  // of the next increment (0: not yet chosen)
+        double increment_size = 0;  // of the next increment
         std::int64_t increment_step0 = 0, increment_broken0 = 0;
         template <class Ar>
         void serialize(Ar& ar) {
@@ -351,18 +351,17 @@ private:
         res.peak_in_ramp = s_.loading == loading_choice::constant_rate && res.peak_q > 0 &&
                            res.eps_a_at_peak <= s_.ramp_strain;
         if (s_.loading == loading_choice::equilibrium) {
-            std::int64_t relaxing = 0;
-            for (const auto& r : res.increments) relaxing += r.relax_steps;
+            const std::int64_t holding = res.relax_steps(), capped = res.capped_increments();
             log("shear", fmt::format("{} increments, {} shear steps of which {} held the platen still ({:.0f} per "
                                      "increment); {} relaxations stopped at the cap of {} steps",
-                                     res.increments.size(), sim.step_count() - st.shear.step0, relaxing,
-                                     res.increments.empty() ? 0.0 : double(relaxing) / double(res.increments.size()),
-                                     res.capped_increments, s_.equilibrium.max_relax_steps));
-            if (res.capped_increments > 0)
+                                     res.increments.size(), sim.step_count() - st.shear.step0, holding,
+                                     res.increments.empty() ? 0.0 : double(holding) / double(res.increments.size()),
+                                     capped, s_.equilibrium.max_relax_steps));
+            if (capped > 0)
                 warn_once("biaxial.relaxation_capped",
                           fmt::format("{} of {} increments did not reach equilibrium within {} steps (increments.csv "
                                       "lists them, capped = 1): raise --max-relax-steps or the tolerance",
-                                      res.capped_increments, res.increments.size(), s_.equilibrium.max_relax_steps));
+                                      capped, res.increments.size(), s_.equilibrium.max_relax_steps));
         }
         if (res.peak_in_ramp) {
             const auto message = fmt::format(
@@ -492,11 +491,13 @@ private:
             sh.next_frame = obs.frame_strain;
             sh.yield = initial_yield(std::max(5 * s_.sample_strain, equilibrium ? 0.0 : s_.ramp_strain));
             sh.next_checkpoint = checkpoint_strain;
+            sh.increment_size = s_.equilibrium.increment;
             if (equilibrium) start_increment(sim, st, 0.0);
         }
         const std::int64_t piece_step0 = sim.step_count();  // the rate of this piece of the run
         const double piece_fraction0 = (h0 - sim.boundary().height()) / h0 / s_.max_strain;
 
+        const double slack = equilibrium ? strain_slack : 0.0;  // rows and marks: see strain_slack
         double last_report = t0;
         auto report = [&](const biaxial_sample& m) {
             const double now = detail::clock_seconds();
@@ -511,10 +512,9 @@ private:
         while (true) {
             const double eps = (h0 - sim.boundary().height()) / h0;
             // The equilibrium driver ends on a held specimen, after its last increment.
-            if (equilibrium ? sh.increment.done && eps >= s_.max_strain - strain_slack : eps >= s_.max_strain) break;
-            if (checkpoint_strain > 0 && eps + (equilibrium ? strain_slack : 0.0) >= sh.next_checkpoint &&
-                (!equilibrium || sh.increment.done)) {
-                while (sh.next_checkpoint <= eps + (equilibrium ? strain_slack : 0.0)) sh.next_checkpoint += checkpoint_strain;
+            if (eps + slack >= s_.max_strain && (!equilibrium || sh.increment.done)) break;
+            if (checkpoint_strain > 0 && eps + slack >= sh.next_checkpoint && (!equilibrium || sh.increment.done)) {
+                while (sh.next_checkpoint <= eps + slack) sh.next_checkpoint += checkpoint_strain;
                 checkpoint();
             }
             if (equilibrium) {
@@ -607,7 +607,6 @@ private:
     void start_increment(const biaxial_simulation& sim, run_state& st, double eps) const {
         auto& sh = st.shear;
         const auto& e = s_.equilibrium;
-        if (!(sh.increment_size > 0)) sh.increment_size = e.increment;
         // The next multiple of the increment's size: sizes are powers of two of the smallest, so
         // every target lies on the grid of the smallest.
         const double k = std::floor((eps + strain_slack) / sh.increment_size) + 1;
@@ -653,7 +652,6 @@ private:
         // Bonds that break while the platen holds count at the strain of their increment.
         sim.set_bond_tag(inc.x_end / h0);
         sim.step();
-        ++res.relax_steps;
         increment_record r;
         bool capped = false;
         if (!inc.hold_step(s_.equilibrium, [&] { return equilibrium_now(sim); }, r.error, capped)) return false;
@@ -664,7 +662,6 @@ private:
         r.move_steps = sim.step_count() - sh.increment_step0 - inc.relax_steps;
         r.broken = std::int64_t(sim.bonds().broken_total()) - sh.increment_broken0;
         r.capped = capped ? 1 : 0;
-        res.capped_increments += r.capped;
         res.increments.push_back(r);
         sh.increment_size = next_increment_size(s_.equilibrium, sh.increment_size, r.broken, res.bonds_initial);
         if (obs.increment) obs.increment(r, res);

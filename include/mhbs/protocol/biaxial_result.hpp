@@ -57,8 +57,19 @@ struct biaxial_result {
     double bond_stiffness_min = 0, bond_stiffness_max = 0;
     bool peak_in_ramp = false;  // the peak came while the platen was still speeding up
     std::vector<increment_record> increments;  // the equilibrium driver's increments (none at constant rate)
-    std::int64_t capped_increments = 0;        // of which hit the relaxation step cap
-    std::int64_t relax_steps = 0;              // shear steps spent holding the platen still
+
+    /// Increments whose hold hit the step cap.
+    [[nodiscard]] std::int64_t capped_increments() const noexcept {
+        std::int64_t n = 0;
+        for (const auto& r : increments) n += r.capped;
+        return n;
+    }
+    /// Shear steps spent holding the platen still.
+    [[nodiscard]] std::int64_t relax_steps() const noexcept {
+        std::int64_t n = 0;
+        for (const auto& r : increments) n += r.relax_steps;
+        return n;
+    }
 
     /// Everything but `hydrate` (recomputed from the settings), for checkpoints.
     template <class Ar>
@@ -67,7 +78,7 @@ struct biaxial_result {
         ar(layer_void_ratios)(generation_void_ratio)(particles)(dt)(dt_crit)(steps)(consolidation_steps);
         ar(generation_steps)(wall_seconds)(inertial_number)(inertial_number_source)(consolidation_error);
         ar(consolidation_error_top)(consolidation_error_bottom)(consolidation_unbalanced)(bond_stiffness_min);
-        ar(bond_stiffness_max)(peak_in_ramp)(increments)(capped_increments)(relax_steps);
+        ar(bond_stiffness_max)(peak_in_ramp)(increments);
     }
 };
 
