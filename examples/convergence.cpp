@@ -33,7 +33,27 @@ struct run_folder {
     p::biaxial_result rows;  // history (eps_a, q, eps_v, bonds_intact, step), bonds_initial
     bool finished = false;
     double wall_seconds = NAN, shear_steps = NAN, relax_steps = NAN, capped = NAN, particles = NAN;
+    // From timing.csv: wall time before the shear stage and in it (a resumed run's pieces summed).
+    double wall_before_shear = NAN, wall_shear = NAN, timed_shear_steps = NAN;
 };
+
+/// Wall time before and during shear from timing.csv (step, eps_a, wall_seconds; its first row is
+/// the start of shear). A resumed run restarts its clock: its pieces are summed where it drops.
+void read_timing(run_folder& r) {
+    const std::string file = r.dir + "/timing.csv";
+    if (!std::filesystem::exists(file)) return;
+    const auto rows = m::detail::read_numeric_csv(file, {"step", "eps_a", "wall_seconds"});
+    if (rows.empty()) return;
+    double total = 0, last = 0;
+    for (const auto& row : rows) {
+        if (row[2] < last) total += last;
+        last = row[2];
+    }
+    total += last;
+    r.wall_before_shear = rows.front()[2];
+    r.wall_shear = total - r.wall_before_shear;
+    r.timed_shear_steps = rows.back()[0] - rows.front()[0];
+}
 
 std::string describe_settings(const std::string& text) {
     const auto loading = m::json_string(text, "inputs.loading").value_or("constant_rate");
@@ -78,6 +98,7 @@ run_folder read_run(const std::string& dir) {
         r.particles = m::json_number(text, "particles").value_or(NAN);
         r.rows.peak_in_ramp = m::json_string(text, "peak_in_ramp").value_or("") == "true";
     }
+    read_timing(r);
     return r;
 }
 
@@ -120,6 +141,8 @@ double value_at(const p::biaxial_result& r, double eps, double p::biaxial_sample
 }
 
 std::string pct(double v, int digits = 1) { return std::isfinite(v) ? fmt::format("{:.{}f}", 100 * v, digits) : "-"; }
+/// A whole number, or "-" where a running folder has none yet.
+std::string whole(double v) { return std::isfinite(v) ? fmt::format("{:.0f}", v) : "-"; }
 
 }  // namespace
 
@@ -129,16 +152,25 @@ int main(int argc, char** argv) {
         std::string csv_path, json_path;
         for (int k = 1; k < argc; ++k) {
             const std::string a = argv[k];
+            if (a == "--tolerances") {
+                // For scripts that judge a halving themselves: the bounds, from their one definition.
+                fmt::print("peak {:g} residual {:g} broken_share {:g}\n", p::peak_tolerance, p::residual_tolerance,
+                           p::broken_share_tolerance);
+                return 0;
+            }
             if (a == "--help") {
                 fmt::print(
                     "Usage: convergence [--csv FILE] [--json FILE] DIR DIR [DIR...]\n"
+                    "       convergence --tolerances\n"
                     "The quasi-static check across biaxial result folders of one specimen: each folder after the\n"
                     "first is the next halving of a knob (strain rate, tolerance or increment) and is compared\n"
                     "with the one before it over the strain range both reached: peak q (limit {:.0f} %), residual q\n"
                     "(mean over the last 2 % of that range, where it ends at 5 % or beyond; limit {:.0f} %), broken\n"
                     "share at 1 % and 5 % (limit {:.0f} points). Prints a table per run (peak, residual,\n"
-                    "eps_v at 5 and 10 %, broken share at 1 and 5 %, steps, wall time), then where the equilibrium driver's holds went (increments.csv);\n"
-                    "--csv writes the first table, --json each comparison.\n",
+                    "eps_v at 5 and 10 %, broken share at 1 and 5 %, steps, wall time), then the cost before and\n"
+                    "during shear (timing.csv) and where the equilibrium driver's holds went (increments.csv);\n"
+                    "--csv writes the first table, --json each comparison. --tolerances prints the three limits\n"
+                    "(as fractions) and exits.\n",
                     100 * p::peak_tolerance, 100 * p::residual_tolerance, 100 * p::broken_share_tolerance);
                 return 0;
             }
@@ -179,12 +211,12 @@ int main(int argc, char** argv) {
                 j.string("coarser", runs[k - 1].dir).string("finer", r.dir).number("strain_range_end", end);
                 checks.push_back(j);
             }
-            fmt::print("| {} | {:.2f} %{} | {:.0f} at {:.2f} % | {} | {} / {} % | {} / {} % | {:.0f} ({:.0f}) | {:.0f} | {} |\n",
+            fmt::print("| {} | {:.2f} %{} | {:.0f} at {:.2f} % | {} | {} / {} % | {} / {} % | {} ({}) | {} | {} |\n",
                        r.label, 100 * r.rows.history.back().eps_a, r.finished ? "" : " (running)", own.peak_q / 1e3,
                        100 * own.eps_a_at_peak,
                        std::isfinite(own.residual_q) ? fmt::format("{:.0f}", own.residual_q / 1e3) : "-", pct(ev5, 2),
                        pct(ev10, 2), pct(b1), pct(b5),
-                       r.shear_steps, r.relax_steps, r.wall_seconds, against);
+                       whole(r.shear_steps), whole(r.relax_steps), whole(r.wall_seconds), against);
             csv += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.0f},{:.0f},{:.0f},{:.1f},{},{},{},{},{}\n",
                                r.dir, r.finished ? 1 : 0, own.history.back().eps_a, own.peak_q, own.eps_a_at_peak,
                                own.residual_q, ev5, ev10, b1, b5, r.shear_steps, r.relax_steps, r.capped,
@@ -193,6 +225,13 @@ int main(int argc, char** argv) {
                                k ? fmt::format("{:.6g}", h.broken_change[0]) : "",
                                k ? fmt::format("{:.6g}", h.broken_change[1]) : "", k ? (passes(h) ? "1" : "0") : "");
         }
+        // What each run cost: before shear (generation, consolidation) and in it.
+        fmt::print("\nCost (timing.csv; a resumed run's pieces summed):\n\n| run | before shear (s) | shear (s) | shear steps | "
+                   "shear steps/s |\n|---|---|---|---|---|\n");
+        for (const auto& r : runs)
+            fmt::print("| {} | {} | {} | {} | {} |\n", std::filesystem::path(r.dir).filename().string(),
+                       whole(r.wall_before_shear), whole(r.wall_shear), whole(r.timed_shear_steps),
+                       whole(r.timed_shear_steps / std::max(r.wall_shear, 1e-9)));
         // Where the equilibrium driver's holds go: median and mean holding steps per increment by
         // strain band (elastic, peak cascade, softening), from increments.csv.
         const std::vector<double> bands{0, 5e-4, 2e-3, 0.01, 0.03, 0.06, 0.10, 0.15, 1.0};

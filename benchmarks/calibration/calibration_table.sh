@@ -2,13 +2,20 @@
 # Tables of the calibration study from its run folders (docs/calibration.md):
 #   <res>/runs.csv       one row per run: strength, softening, dilatancy, breakage curve, failure modes
 #   <res>/halving.csv    one row per candidate, pressure and rate r whose r / 2 was run too: the
-#                        quasi-static check (peak within 5 %, residual within 10 %), on the peak q
+#                        quasi-static check (peak and residual within the tolerances of
+#                        protocol/rate_check.hpp, from `convergence --tolerances`), on the peak q
 #                        and on the bond peak (largest q within 1 % axial strain)
 #   <res>/envelopes.csv  one row per candidate and rate: Mohr-Coulomb c and phi, peak and residual,
 #                        from the confining pressures that were run
 # usage: benchmarks/calibration/calibration_table.sh [results-dir]   (default out/calibration)
+# environment: CONVERGENCE=path (default build/examples/convergence)
 set -euo pipefail
+if [[ ${1:-} == --help ]]; then sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0; fi
+root=$(cd "$(dirname "$0")/../.." && pwd)
 res=${1:-out/calibration}
+conv=${CONVERGENCE:-$root/build/examples/convergence}
+[[ -x $conv ]] || { echo "calibration_table: $conv not found (cmake --build build --target convergence)" >&2; exit 2; }
+read -r _ peak_tol _ residual_tol _ < <("$conv" --tolerances)
 
 json_number() { sed -n "s/.*\"$2\": \([-0-9.eE+]*\).*/\1/p" "$1" | head -1; }
 json_string() { sed -n "s/.*\"$2\": \"\([^\"]*\)\".*/\1/p" "$1" | head -1; }
@@ -63,10 +70,12 @@ done
 mv "$runs.tmp" "$runs"
 
 # Mohr-Coulomb (spec section 9): t = q / 2 against s = sigma_3 + q / 2, sin(phi) = slope,
-# c = intercept / cos(phi); peak from peak q, residual from residual q.
+# c = intercept / cos(phi); peak from peak q, residual from residual q. A fit needs two confining
+# pressures or more: runs of one pressure (seeds, knobs) give no envelope.
 env="$res/envelopes.csv"
 echo "post_failure,thickness,order,particles,rate,pressures,c_peak_kpa,phi_peak_deg,c_residual_kpa,phi_residual_deg,c_residual_over_peak" > "$env"
-awk -F, 'NR > 1 { key = $1 "," $2 "," $3 "," $4 "," $7; n[key]++; s3[key, n[key]] = $6 * 1e3; qp[key, n[key]] = $12; qr[key, n[key]] = $18 }
+awk -F, 'NR > 1 { key = $1 "," $2 "," $3 "," $4 "," $7; n[key]++; s3[key, n[key]] = $6 * 1e3; qp[key, n[key]] = $12; qr[key, n[key]] = $18
+                  if (!((key, $6) in seen)) { seen[key, $6] = 1; distinct[key]++ } }
     function fit(key, which,    i, x, y, sx, sy, sxx, sxy, m, b, sn, phi) {
         sx = sy = sxx = sxy = 0
         for (i = 1; i <= n[key]; ++i) {
@@ -80,14 +89,14 @@ awk -F, 'NR > 1 { key = $1 "," $2 "," $3 "," $4 "," $7; n[key]++; s3[key, n[key]
     }
     END {
         for (key in n) {
-            if (n[key] < 2) continue
+            if (distinct[key] < 2) continue
             fit(key, "p"); cp = fit_c; pp = fit_phi
             fit(key, "r"); printf "%s,%d,%.0f,%.1f,%.0f,%.1f,%.2f\n", key, n[key], cp, pp, fit_c, fit_phi, cp != 0 ? fit_c / cp : 0
         }
     }' "$runs" | sort >> "$env"
 halv="$res/halving.csv"
 echo "post_failure,thickness,order,particles,confining_mpa,rate,peak_kpa,peak_half_kpa,peak_change_pct,bond_peak_kpa,bond_peak_half_kpa,bond_peak_change_pct,residual_kpa,residual_half_kpa,residual_change_pct,passes" > "$halv"
-awk -F, 'NR > 1 { key = $1 "," $2 "," $3 "," $4 "," $6; peak[key, $7] = $12; early[key, $7] = $14; resid[key, $7] = $18; rates[key] = rates[key] " " $7 }
+awk -F, -v tp="$peak_tol" -v tr="$residual_tol" 'NR > 1 { key = $1 "," $2 "," $3 "," $4 "," $6; peak[key, $7] = $12; early[key, $7] = $14; resid[key, $7] = $18; rates[key] = rates[key] " " $7 }
     function ch(a, b) { return 100 * (a > b ? a - b : b - a) / b }
     END {
         for (key in rates) {
@@ -97,7 +106,7 @@ awk -F, 'NR > 1 { key = $1 "," $2 "," $3 "," $4 "," $6; peak[key, $7] = $12; ear
                 r = rs[i]; h = rs[j]
                 pc = ch(peak[key, r], peak[key, h]); bc = ch(early[key, r], early[key, h]); rc = ch(resid[key, r], resid[key, h])
                 printf "%s,%g,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%s\n", key, r, peak[key, r], peak[key, h], pc,
-                    early[key, r], early[key, h], bc, resid[key, r], resid[key, h], rc, (pc < 5 && rc < 10) ? "yes" : "no"
+                    early[key, r], early[key, h], bc, resid[key, r], resid[key, h], rc, (pc < 100 * tp && rc < 100 * tr) ? "yes" : "no"
             }
         }
     }' "$runs" | sort >> "$halv"

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# build/examples/convergence on hand-made result folders whose changes are known: it applies the
+# tolerances of protocol/rate_check.hpp (peak 5 %, residual 10 %, broken share 5 points), reads
+# folders of runs still going (no summary.json), and sums a resumed run's timing pieces.
+# Usage: convergence_tool.sh path/to/convergence work-dir
+set -uo pipefail
+conv=$1
+dir=$2
+rm -rf "$dir"
+mkdir -p "$dir"
+fail() { echo "FAIL: $*"; exit 1; }
+
+# folder NAME PEAK_KPA RESIDUAL_KPA INTACT_AT_1 INTACT_AT_5: rows at 0, 1, ..., 6 % of axial
+# strain, 1,000 bonds at O; q is PEAK at 1 % and RESIDUAL from 2 % on, so the residual (mean q over
+# the last 2 % of the range, rows at 4, 5 and 6 %) is RESIDUAL. Intact bonds fall linearly from
+# INTACT_AT_1 at 1 % to INTACT_AT_5 at 5 % and stay there.
+folder() {
+  local d=$dir/$1
+  mkdir -p "$d"
+  {
+    echo "step,time,eps_a,sigma_1,sigma_3,q,eps_v,bonds_intact"
+    for k in 0 1 2 3 4 5 6; do
+      local q intact
+      case $k in 0) q=0 ;; 1) q=$2 ;; *) q=$3 ;; esac
+      if ((k == 0)); then intact=1000
+      elif ((k >= 5)); then intact=$5
+      else intact=$(( $4 + ($5 - $4) * (k - 1) / 4 )); fi
+      echo "$((100 * k)),$k,0.0$k,0,0,${q}000,0,$intact"
+    done
+  } >"$d/history.csv"
+}
+
+# 1 and 2: peak 1000 -> 960 kPa is 4.17 % (passes), broken at 1 % 20 -> 24 % of the bonds is
+# 4 points (passes), residual and broken at 5 % equal.
+folder a 1000 500 800 600
+folder b 960 500 760 600
+"$conv" "$dir/a" "$dir/b" >"$dir/ab.txt" 2>&1 || fail "convergence a b: $(cat "$dir/ab.txt")"
+grep -q "peak 4.2 %, residual 0.0 %, broken 4.0 / 0.0 points: passes" "$dir/ab.txt" || fail "a b: $(cat "$dir/ab.txt")"
+grep -q "(running)" "$dir/ab.txt" || fail "a folder without summary.json is not shown as running: $(cat "$dir/ab.txt")"
+
+# 3: peak 1000 -> 950 kPa is 5.26 %: fails.
+folder c 950 500 800 600
+"$conv" "$dir/a" "$dir/c" >"$dir/ac.txt" 2>&1 || fail "convergence a c: $(cat "$dir/ac.txt")"
+grep -q "peak 5.3 %, .*: FAILS" "$dir/ac.txt" || fail "a c: $(cat "$dir/ac.txt")"
+
+# 4: residual 500 -> 560 kPa is 10.7 % of 560: fails, the peak passing.
+folder d 1000 560 800 600
+"$conv" "$dir/a" "$dir/d" >"$dir/ad.txt" 2>&1 || fail "convergence a d: $(cat "$dir/ad.txt")"
+grep -q "peak 0.0 %, residual 10.7 %, .*: FAILS" "$dir/ad.txt" || fail "a d: $(cat "$dir/ad.txt")"
+
+# 5: broken at 5 % 40 -> 46 % of the bonds is 6 points: fails.
+folder e 1000 500 800 540
+"$conv" "$dir/a" "$dir/e" >"$dir/ae.txt" 2>&1 || fail "convergence a e: $(cat "$dir/ae.txt")"
+grep -q "broken 0.0 / 6.0 points: FAILS" "$dir/ae.txt" || fail "a e: $(cat "$dir/ae.txt")"
+
+# 6: a resumed run's clock restarts: pieces 10 -> 20 s and 5 -> 15 s are 35 s in all, 10 s of
+# them before shear, 25 s of shear for 300 steps: 12 steps/s.
+printf 'step,eps_a,wall_seconds\n100,0,10\n200,0.01,20\n300,0.02,5\n400,0.03,15\n' >"$dir/a/timing.csv"
+"$conv" "$dir/a" "$dir/b" >"$dir/cost.txt" 2>&1 || fail "convergence cost: $(cat "$dir/cost.txt")"
+grep -q "^| a | 10 | 25 | 300 | 12 |" "$dir/cost.txt" || fail "cost: $(cat "$dir/cost.txt")"
+
+# 7: the limits as scripts read them, and refusals.
+[[ $("$conv" --tolerances) == "peak 0.05 residual 0.1 broken_share 0.05" ]] || fail "--tolerances: $("$conv" --tolerances)"
+"$conv" "$dir/a" >"$dir/one.txt" 2>&1
+(($? == 2)) || fail "one folder was not refused with exit code 2"
+"$conv" "$dir/a" "$dir/missing" >"$dir/missing.txt" 2>&1
+(($? != 0)) && grep -q "missing" "$dir/missing.txt" || fail "a missing folder was not refused by name: $(cat "$dir/missing.txt")"
+echo "convergence_tool: all checks passed"
