@@ -17,6 +17,7 @@
 #   MAX_STRAIN=0.1      state E is at 10 %
 #   SEED=1, JOBS=2 (runs side by side, one thread each), EXTRA="..." more biaxial options
 set -euo pipefail
+source "$(dirname "$0")/../common/script_help.sh" "$@"
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin=${BIAXIAL:-$root/build/examples/biaxial}
 res=${1:-out/calibration}

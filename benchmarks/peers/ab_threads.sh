@@ -13,6 +13,7 @@
 # Knobs (environment): REV (required), SCENES ("bonded frictional rolling"), STEPS (1500),
 # REPEATS (9), PACKING (the tile), BUILD (build: its scaling program makes the packing).
 set -euo pipefail
+source "$(dirname "$0")/../common/script_help.sh" "$@"
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$ROOT"
 REV=${REV:?set REV to the commit to compare against}
@@ -20,7 +21,7 @@ SCENES=${SCENES:-"bonded frictional rolling"}
 STEPS=${STEPS:-1500}
 REPEATS=${REPEATS:-9}
 BUILD=${BUILD:-build}
-CXXFLAGS=${CXXFLAGS:--O3 -DNDEBUG -march=native -mprefer-vector-width=256 -fno-math-errno -fno-trapping-math}
+source "$ROOT/benchmarks/common/driver_runs.sh"
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 mkdir -p "$WORK/before"
@@ -28,11 +29,9 @@ git archive "$REV" include benchmarks/peers | tar -x -C "$WORK/before"
 for side in before after; do
     src=$ROOT
     [ $side = before ] && src=$WORK/before
-    g++ $CXXFLAGS -std=c++20 -fopenmp -I "$src/include" -I /usr/include/eigen3 \
-        "$src/benchmarks/peers/mhbs_driver.cpp" -lfmt -o "$WORK/driver_$side"
+    build_driver "$src" "$WORK/driver_$side"
 done
 
-source "$ROOT/benchmarks/peers/tile_runs.sh"
 tile_packing
 run() { timed_run "$WORK/driver_$1" "$2" "$3"; }  # $1 side, $2 scene, $3 threads -> seconds
 

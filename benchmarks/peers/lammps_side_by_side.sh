@@ -36,6 +36,7 @@
 # LAMMPS integrates in 3-D vectors (enforce2d zeroes the rest); mhbs evaluates every neighbour row
 # through the full kernel, LAMMPS skips non-touching pairs early.
 set -euo pipefail
+source "$(dirname "$0")/../common/script_help.sh" "$@"
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 STEPS=${STEPS:-2000}
@@ -50,7 +51,7 @@ WORK=${WORK:-$ROOT/build-peers}
 RESULTS=$ROOT/benchmarks/results
 MACHINE=${MACHINE:-$( (grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | tr -s ' ' | sed 's/^ //; s/(R)//g; s/(TM)//g; s/ CPU.*//'
                        ) | tr 'A-Z ' 'a-z-' | tr -cd 'a-z0-9-')-$(nproc)core}
-CXXFLAGS=${CXXFLAGS:--O3 -DNDEBUG -march=native -mprefer-vector-width=256 -fno-math-errno -fno-trapping-math}
+source "$ROOT/benchmarks/common/driver_runs.sh"
 
 need=()
 command -v lmp >/dev/null || need+=(lammps)
@@ -64,11 +65,11 @@ if [ ${#need[@]} -gt 0 ]; then
 fi
 
 mkdir -p "$WORK" "$RESULTS"
-echo "== compiling drivers ($CXXFLAGS)"
-for prog in make_packing mhbs_driver; do
-    g++ $CXXFLAGS -std=c++20 -fopenmp -I "$ROOT/include" -I /usr/include/eigen3 \
-        "$ROOT/benchmarks/peers/$prog.cpp" -lfmt -o "$WORK/$prog"
-done
+echo "== compiling drivers ($BENCH_CXXFLAGS)"
+build_driver "$ROOT" "$WORK/mhbs_driver"
+# shellcheck disable=SC2086  # the flags are words
+g++ $BENCH_CXXFLAGS -std=c++20 -fopenmp -I "$ROOT/include" -I /usr/include/eigen3 \
+    "$ROOT/benchmarks/peers/make_packing.cpp" -lfmt -o "$WORK/make_packing"
 
 SUFFIX=""
 [ "$PRESSURE" != 0 ] && SUFFIX=_p$PRESSURE
@@ -148,7 +149,7 @@ echo "repeat,code,scene,threads,discs,steps,seconds,particle_steps_per_s,dt,rebu
 
 run_lammps() {  # $1 repeat, $2 scene name, $3 input
     local log=$WORK/log.$2.$1
-    taskset -c 0 env OMP_NUM_THREADS=1 lmp -in "$3" -log "$log" -screen none -nocite
+    pinned 1 lmp -in "$3" -log "$log" -screen none -nocite
     [ "$1" = 1 ] && grep -m1 "^LAMMPS total mass" "$log" | sed 's/^/   /'
     local loop atoms builds cpu
     loop=$(grep "^Loop time" "$log" | tail -1)
@@ -161,11 +162,8 @@ run_lammps() {  # $1 repeat, $2 scene name, $3 input
     tail -1 "$RAW"
 }
 run_mhbs() {  # $1 repeat, $2 scene, $3 threads, $4 dt
-    local cpus=0
-    [ "$3" -ge 2 ] && cpus=0-$(($3 - 1))
     echo -n "$1," >>"$RAW"
-    taskset -c "$cpus" env OMP_NUM_THREADS="$3" OMP_PROC_BIND=true \
-        "$WORK/mhbs_driver" run "$PACKING" "$2" "$STEPS" "$3" "$4" "$WARMUP" >>"$RAW"
+    pinned "$3" "$WORK/mhbs_driver" run "$PACKING" "$2" "$STEPS" "$3" "$4" "$WARMUP" >>"$RAW"
     tail -1 "$RAW"
 }
 

@@ -14,6 +14,7 @@
 # columns the step streams; at 24,000 discs they fit in this machine's 32 MiB L3), and, for
 # reference, of a 512 MiB copy (memory-resident). The fraction is the measured rate over the bound.
 set -euo pipefail
+source "$(dirname "$0")/../common/script_help.sh" "$@"
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 PASSES=${PASSES:-2}
@@ -22,15 +23,14 @@ STEPS=${STEPS:-1000}
 WORK=${WORK:-$ROOT/build-peers}
 RESULTS=$ROOT/benchmarks/results
 PACKINGS=${PACKINGS:-"$RESULTS/packing_24000_seed2.txt $RESULTS/packing_24000_seed2_p1e6.txt"}
-CXXFLAGS=${CXXFLAGS:--O3 -DNDEBUG -march=native -mprefer-vector-width=256 -fno-math-errno -fno-trapping-math}
+source "$ROOT/benchmarks/common/driver_runs.sh"
 
 for p in $PACKINGS; do
     [ -s "$p" ] || { echo "roofline: no packing $p; run benchmarks/peers/lammps_side_by_side.sh (and PRESSURE=1e6) first" >&2; exit 1; }
 done
 mkdir -p "$WORK"
 g++ -O3 -march=native -fopenmp "$ROOT/benchmarks/peers/machine_limits.cpp" -o "$WORK/machine_limits"
-g++ $CXXFLAGS -std=c++20 -fopenmp -I "$ROOT/include" -I /usr/include/eigen3 \
-    "$ROOT/benchmarks/peers/mhbs_driver.cpp" -lfmt -o "$WORK/mhbs_driver"
+build_driver "$ROOT" "$WORK/mhbs_driver"
 
 # --- hand counts -----------------------------------------------------------------------------
 # Streamed bytes per contact row (8-byte columns, 4-byte indices):
@@ -63,7 +63,6 @@ DISC_BYTES=220
 DISC_FLOPS=41
 DISC_FOOTPRINT=100
 
-source "$ROOT/benchmarks/peers/tile_runs.sh"  # median
 
 for pass in $(seq 1 "$PASSES"); do
     echo "== pass $pass of $PASSES ($STEPS steps, $REPEATS interleaved repeats, 1 thread on CPU 0; load $(cut -d' ' -f1-3 /proc/loadavg))"
@@ -77,8 +76,7 @@ for pass in $(seq 1 "$PASSES"); do
             for scene in frictional rolling bonded; do
                 dt=$DT
                 [ $scene = bonded ] && dt=0
-                line=$(taskset -c 0 env OMP_NUM_THREADS=1 OMP_PROC_BIND=true \
-                    "$WORK/mhbs_driver" run "$packing" $scene "$STEPS" 1 "$dt" 50)
+                line=$(pinned 1 "$WORK/mhbs_driver" run "$packing" $scene "$STEPS" 1 "$dt" 50)
                 rate[$scene]+="$(echo "$line" | cut -d, -f7) "
                 rows[$scene]=$(echo "$line" | cut -d, -f10)
                 discs[$scene]=$(echo "$line" | cut -d, -f4)
@@ -89,7 +87,7 @@ for pass in $(seq 1 "$PASSES"); do
             r=${rows[$scene]}
             measured=$(echo "${rate[$scene]}" | tr ' ' '\n' | grep . | median)
             ws=$(awk -v r="$r" -v n="$n" -v f="$(row_footprint $scene)" -v d=$DISC_FOOTPRINT 'BEGIN { printf "%.0f", r * f + n * d }')
-            limits=$(taskset -c 0 env OMP_NUM_THREADS=1 "$WORK/machine_limits" "$ws")
+            limits=$(pinned 1 "$WORK/machine_limits" "$ws")
             awk -v kind=$kind -v scene=$scene -v r="$r" -v n="$n" -v rb="$(row_bytes $scene)" -v rf="$(row_flops $scene)" \
                 -v db=$DISC_BYTES -v df=$DISC_FLOPS -v ws="$ws" -v m="$measured" -v lim="$limits" 'BEGIN {
                 split(lim, L, ",")
@@ -111,5 +109,5 @@ for pass in $(seq 1 "$PASSES"); do
     echo "   measured: particle-steps/s (median); GB/s: measured x B/step; bound ws: the roofline bound in"
     echo "   particle-steps/s with the working-set bandwidth; limit: which roof is lower; vs DRAM: the fraction"
     echo "   against the bound with a 512 MiB copy's bandwidth instead"
-    echo "   (machine: $(taskset -c 0 env OMP_NUM_THREADS=1 "$WORK/machine_limits"))"
+    echo "   (machine: $(pinned 1 "$WORK/machine_limits"))"
 done

@@ -21,6 +21,7 @@
 # Knobs (environment): REV (work tree), SCENES ("bonded frictional rolling"), STEPS (1500),
 # REPEATS (5), BUILD (build: its scaling program makes the packing).
 set -euo pipefail
+source "$(dirname "$0")/../common/script_help.sh" "$@"
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$ROOT"
 REV=${REV:-}
@@ -28,7 +29,7 @@ SCENES=${SCENES:-"bonded frictional rolling"}
 STEPS=${STEPS:-1500}
 REPEATS=${REPEATS:-5}
 BUILD=${BUILD:-build}
-CXXFLAGS=${CXXFLAGS:--O3 -DNDEBUG -march=native -mprefer-vector-width=256 -fno-math-errno -fno-trapping-math}
+source "$ROOT/benchmarks/common/driver_runs.sh"
 command -v perf >/dev/null || { echo "thread_profile: perf is needed (apt-get install linux-perf)" >&2; exit 2; }
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
@@ -38,10 +39,8 @@ if [ -n "$REV" ]; then
     git archive "$REV" include benchmarks/peers | tar -x -C "$WORK/src"
     SRC=$WORK/src
 fi
-g++ $CXXFLAGS -g -std=c++20 -fopenmp -I "$SRC/include" -I /usr/include/eigen3 \
-    "$SRC/benchmarks/peers/mhbs_driver.cpp" -lfmt -o "$WORK/mhbs_driver"
+build_driver "$SRC" "$WORK/mhbs_driver" -g
 
-source "$ROOT/benchmarks/peers/tile_runs.sh"
 tile_packing
 run() { timed_run "$WORK/mhbs_driver" "$1" "$2"; }  # $1 scene, $2 threads -> seconds
 
@@ -58,10 +57,7 @@ for scene in $SCENES; do
     m2=$(median <"$WORK/t2")
     awk -v a="$m1" -v b="$m2" -v s="$STEPS" 'BEGIN { printf "   median ms per step: 1 thread %.3f, 2 threads %.3f, speed-up %.2f\n", 1e3 * a / s, 1e3 * b / s, a / b }'
     for t in 1 2; do
-        cpus=0
-        [ "$t" -ge 2 ] && cpus=0-1
-        taskset -c "$cpus" env OMP_NUM_THREADS="$t" OMP_PROC_BIND=true \
-            perf record -q -F 2000 -o "$WORK/perf.data" "$WORK/mhbs_driver" run "$PACKING" "$scene" "$STEPS" "$t" 0 50 >/dev/null 2>&1
+        pinned "$t" perf record -q -F 2000 -o "$WORK/perf.data" "$WORK/mhbs_driver" run "$PACKING" "$scene" "$STEPS" "$t" 0 50 >/dev/null 2>&1
         perf report -i "$WORK/perf.data" --no-children --sort dso,symbol --stdio -w 10,20,4000 2>/dev/null | awk -v t="$t" '
             /^ *[0-9.]+%/ {
                 p = $1; sub("%", "", p); line = $0

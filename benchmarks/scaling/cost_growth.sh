@@ -23,6 +23,7 @@
 # the nanoseconds per disc and step, per scene, threads and size) and prints both summaries:
 # cost per disc-step against N, and memory per disc (least-squares slope of peak RSS against N).
 set -euo pipefail
+source "$(dirname "$0")/../common/script_help.sh" "$@"
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$ROOT"
 BUILD=${BUILD:-build}
@@ -33,7 +34,7 @@ THREADS=${THREADS:-"1 2"}
 PASSES=${PASSES:-2}
 BUDGET=${BUDGET:-6e7}
 WARMUP=${WARMUP:-50}
-CXXFLAGS=${CXXFLAGS:--O3 -DNDEBUG -march=native -mprefer-vector-width=256 -fno-math-errno -fno-trapping-math}
+source "$ROOT/benchmarks/common/driver_runs.sh"
 RES=benchmarks/results
 RAW=$RES/cost_growth_raw.csv
 CSV=$RES/cost_growth.csv
@@ -42,8 +43,7 @@ mkdir -p "$RES" "$WORK"
 
 [ -x "$BUILD/benchmarks/scaling" ] || cmake --build "$BUILD" --target scaling
 [ -x /usr/bin/time ] || { echo "cost_growth: /usr/bin/time is needed (apt-get install time)" >&2; exit 2; }
-g++ $CXXFLAGS -std=c++20 -fopenmp -I "$ROOT/include" -I /usr/include/eigen3 \
-    benchmarks/peers/mhbs_driver.cpp -lfmt -o "$WORK/mhbs_driver"
+build_driver "$ROOT" "$WORK/mhbs_driver"
 
 BASE=$RES/packing_growth_1500_seed$SEED.txt
 if [ ! -s "$BASE" ]; then
@@ -64,11 +64,8 @@ for pass in $(seq 1 "$PASSES"); do
         steps=$(awk -v b="$BUDGET" -v n="$n" 'BEGIN { s = int(b / n); print (s < 50 ? 50 : s) }')
         for scene in $SCENES; do
             for t in $THREADS; do
-                cpus=0
-                [ "$t" -ge 2 ] && cpus=0-$((t - 1))
                 load=$(cut -d' ' -f1 /proc/loadavg)
-                out=$(taskset -c "$cpus" env OMP_NUM_THREADS="$t" OMP_PROC_BIND=true /usr/bin/time -f 'rss %M' \
-                    "$WORK/mhbs_driver" run "$f" "$scene" "$steps" "$t" 0 "$WARMUP" 2>&1)
+                out=$(pinned "$t" /usr/bin/time -f 'rss %M' "$WORK/mhbs_driver" run "$f" "$scene" "$steps" "$t" 0 "$WARMUP" 2>&1)
                 row=$(grep '^mhbs,' <<<"$out")
                 rss=$(sed -n 's/^rss //p' <<<"$out")
                 # mhbs,scene,threads,discs,steps,seconds,disc_steps_per_s,dt,rebuilds,rows,touching,bonds,cpu_seconds

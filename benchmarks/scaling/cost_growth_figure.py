@@ -9,6 +9,10 @@ import csv
 import sys
 import textwrap
 
+if any(a in ("--help", "-h") for a in sys.argv[1:]):
+    print(__doc__)
+    sys.exit(0)
+
 import matplotlib
 
 matplotlib.use("Agg")

@@ -10,6 +10,7 @@
 # radius, and the 1-minute load average when the run started (the machine is shared). Rows go
 # to benchmarks/results/generation_time.csv as they finish.
 set -euo pipefail
+source "$(dirname "$0")/../common/script_help.sh" "$@"
 cd "$(dirname "$0")/../.."
 BUILD=${BUILD:-build}
 SIZES=${SIZES:-"1500 6000 24000"}

@@ -10,6 +10,7 @@
 # Knobs (environment): SECS (150), THREADS (1), MODE (side: both at once; seq: one after the other),
 # WORK (a scratch folder, /tmp/resume_ab). The run folder itself is only read.
 set -euo pipefail
+source "$(dirname "$0")/../common/script_help.sh" "$@"
 [ $# -eq 1 ] || { sed -n '2,11p' "$0"; exit 2; }
 src=$1
 OLD=${OLD:?OLD=path of the first biaxial program}

@@ -23,6 +23,7 @@
 # over passes, the other columns averaged over passes), docs/scaling.svg and, when rsvg-convert is
 # installed, docs/scaling.png, and prints the fitted slopes. awk only.
 set -euo pipefail
+source "$(dirname "$0")/../common/script_help.sh" "$@"
 cd "$(dirname "$0")/../.."
 BUILD=${BUILD:-build}
 PASSES=${PASSES:-3}

@@ -4,6 +4,7 @@
 # seconds (a stiff bond makes the time step tiny) is stopped and reported with how far it got.
 # Prints one table row per case.
 #   bash benchmarks/stability/extremes.sh [path/to/biaxial] [LIMIT=60]
+source "$(dirname "$0")/../common/script_help.sh" "$@"
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 biaxial=${1:-build/examples/biaxial}

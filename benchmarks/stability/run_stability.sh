@@ -13,6 +13,7 @@
 # Writes benchmarks/results/stability.csv (columns in benchmarks/stability/stability.cpp, plus the
 # 1-minute load average when the call started). One thread; nothing runs in parallel.
 set -euo pipefail
+source "$(dirname "$0")/../common/script_help.sh" "$@"
 cd "$(dirname "$0")/../.."
 BUILD=${BUILD:-build}
 SIZES=${SIZES:-"1000 3000"}

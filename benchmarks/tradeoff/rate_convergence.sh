@@ -14,6 +14,7 @@
 #   RATES="0.25 ..."     shear strain rates, 1/s (default 0.25 0.0625 0.015625)
 #   PARTICLES=1500       number of discs
 set -euo pipefail
+source "$(dirname "$0")/../common/script_help.sh" "$@"
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin=${BIAXIAL:-$root/build/examples/biaxial}
 res=${1:-out/rate_convergence}

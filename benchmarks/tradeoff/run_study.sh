@@ -31,6 +31,7 @@
 #
 # Each run's folder also gets time.txt: "real user sys" seconds of the process (bash's time).
 set -euo pipefail
+source "$(dirname "$0")/../common/script_help.sh" "$@"
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin=${BIAXIAL:-$root/build/examples/biaxial}
 knobs=${KNOBS:-$root/build/benchmarks/knobs}
