@@ -55,16 +55,31 @@ void read_timing(run_folder& r) {
     r.timed_shear_steps = rows.back()[0] - rows.front()[0];
 }
 
-std::string describe_settings(const std::string& text) {
+/// The value of `--option VALUE` in a run's command.txt ("" when absent): summaries of programs
+/// older than an option lack its key, the command they ran has it.
+std::string command_option(const std::string& dir, const std::string& option) {
+    const std::string file = dir + "/command.txt";
+    if (!std::filesystem::exists(file)) return "";
+    const std::string text = m::detail::read_text(file), key = " " + option + " ";
+    const auto at = text.rfind(key);
+    if (at == std::string::npos) return "";
+    const auto begin = at + key.size(), end = text.find_first_of(" \n", begin);
+    return text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+}
+
+std::string describe_settings(const std::string& dir, const std::string& text) {
     const auto loading = m::json_string(text, "inputs.loading").value_or("constant_rate");
     if (loading == "equilibrium")
     {
-        const double max_increment = m::json_number(text, "inputs.max_increment").value_or(0);
+        const std::string given_max = command_option(dir, "--max-increment");
+        const double max_increment =
+            m::json_number(text, "inputs.max_increment").value_or(given_max.empty() ? 0.0 : std::stod(given_max));
+        const std::string move = m::json_string(text, "inputs.move").value_or(command_option(dir, "--move"));
         return fmt::format("equilibrium, tolerance {:g}, increment {:g}{}{}",
                            m::json_number(text, "inputs.tolerance").value_or(NAN),
                            m::json_number(text, "inputs.strain_increment").value_or(NAN),
                            max_increment > 0 ? fmt::format(" to {:g}", max_increment) : "",
-                           m::json_string(text, "inputs.move").value_or("platen") == "affine" ? ", affine" : "");
+                           move == "affine" ? ", affine" : "");
     }
     return fmt::format("constant rate {:g} 1/s", m::json_number(text, "inputs.strain_rate").value_or(NAN));
 }
@@ -89,7 +104,7 @@ run_folder read_run(const std::string& dir) {
     if (std::filesystem::exists(summary)) {
         const auto text = m::detail::read_text(summary);
         r.finished = true;
-        r.label += fmt::format(" ({})", describe_settings(text));
+        r.label += fmt::format(" ({})", describe_settings(dir, text));
         r.rows.bonds_initial = std::int64_t(m::json_number(text, "bonds_initial").value_or(double(r.rows.bonds_initial)));
         r.wall_seconds = m::json_number(text, "wall_seconds").value_or(NAN);
         r.shear_steps = m::json_number(text, "steps").value_or(NAN) - m::json_number(text, "consolidation_steps").value_or(NAN);
@@ -149,7 +164,8 @@ std::string whole(double v) { return std::isfinite(v) ? fmt::format("{:.0f}", v)
 int main(int argc, char** argv) {
     return mhbs_examples::run_main("convergence", [&] {
         std::vector<std::string> dirs;
-        std::string csv_path, json_path;
+        std::string csv_path, json_path, table = "all";
+        bool against_first = false;
         for (int k = 1; k < argc; ++k) {
             const std::string a = argv[k];
             if (a == "--tolerances") {
@@ -160,19 +176,36 @@ int main(int argc, char** argv) {
             }
             if (a == "--help") {
                 fmt::print(
-                    "Usage: convergence [--csv FILE] [--json FILE] DIR DIR [DIR...]\n"
+                    "Usage: convergence [--against previous|first] [--table runs|cost|holds] [--csv FILE] [--json FILE]\n"
+                    "                   DIR DIR [DIR...]\n"
                     "       convergence --tolerances\n"
                     "The quasi-static check across biaxial result folders of one specimen: each folder after the\n"
                     "first is the next halving of a knob (strain rate, tolerance or increment) and is compared\n"
-                    "with the one before it over the strain range both reached: peak q (limit {:.0f} %), residual q\n"
+                    "with the one before it (--against first: with the first folder, e.g. several knobs against\n"
+                    "one reference) over the strain range both reached: peak q (limit {:.0f} %), residual q\n"
                     "(mean over the last 2 % of that range, where it ends at 5 % or beyond; limit {:.0f} %), broken\n"
                     "share at 1 % and 5 % (limit {:.0f} points). Prints a table per run (peak, residual,\n"
                     "eps_v at 5 and 10 %, broken share at 1 and 5 %, steps, wall time), then the cost before and\n"
                     "during shear (timing.csv) and where the equilibrium driver's holds went (increments.csv);\n"
-                    "--csv writes the first table, --json each comparison. --tolerances prints the three limits\n"
-                    "(as fractions) and exits.\n",
+                    "--table prints that table alone, without its heading (what docs/ embeds and\n"
+                    "scripts/docs_tables.sh checks). --csv writes the first table, --json each comparison.\n"
+                    "--tolerances prints the three limits (as fractions) and exits.\n",
                     100 * p::peak_tolerance, 100 * p::residual_tolerance, 100 * p::broken_share_tolerance);
                 return 0;
+            }
+            if (a == "--against") {
+                const std::string v = k + 1 < argc ? argv[++k] : "";
+                if (v != "previous" && v != "first")
+                    throw mhbs_examples::usage_error(fmt::format("--against must be previous or first, got '{}'", v));
+                against_first = v == "first";
+                continue;
+            }
+            if (a == "--table") {
+                if (k + 1 >= argc) throw mhbs_examples::usage_error("--table needs runs, cost or holds");
+                table = argv[++k];
+                if (table != "runs" && table != "cost" && table != "holds")
+                    throw mhbs_examples::usage_error(fmt::format("--table must be runs, cost or holds, got '{}'", table));
+                continue;
             }
             if (a == "--csv" || a == "--json") {
                 if (k + 1 >= argc) throw mhbs_examples::usage_error(fmt::format("{} needs a file name", a));
@@ -185,12 +218,17 @@ int main(int argc, char** argv) {
         if (dirs.size() < 2) throw mhbs_examples::usage_error("give two result folders or more (see --help)");
         std::vector<run_folder> runs;
         for (const auto& d : dirs) runs.push_back(read_run(d));
+        const bool all = table == "all";
+        auto print_if = [&](const char* which, const std::string& text) {
+            if (all || table == which) fmt::print("{}", text);
+        };
 
         std::string csv =
             "run,finished,eps_end,peak_q,eps_a_at_peak,residual_q,eps_v_5,eps_v_10,broken_1,broken_5,shear_steps,"
             "relax_steps,capped,wall_seconds,change_peak,change_residual,change_broken_1,change_broken_5,passes\n";
-        fmt::print("| run | reached | peak q (kPa) at | residual q (kPa) | eps_v 5 % / 10 % | broken 1 % / 5 % | shear steps "
-                   "(holding) | wall (s) | against the run above |\n|---|---|---|---|---|---|---|---|---|\n");
+        print_if("runs", fmt::format("| run | reached | peak q (kPa) at | residual q (kPa) | eps_v 5 % / 10 % | broken 1 % / 5 % | "
+                                     "shear steps (holding) | wall (s) | against the {} |\n|---|---|---|---|---|---|---|---|---|\n",
+                                     against_first ? "first run" : "run above"));
         std::vector<mhbs::io::json_object> checks;
         for (std::size_t k = 0; k < runs.size(); ++k) {
             const auto& r = runs[k];
@@ -202,21 +240,22 @@ int main(int argc, char** argv) {
             std::string against = "-";
             p::halving_result h;
             if (k > 0) {
-                const double end = std::min(runs[k - 1].rows.history.back().eps_a, r.rows.history.back().eps_a);
-                h = p::halving_check(up_to(runs[k - 1].rows, end), up_to(r.rows, end), 1.0, "knob");
+                const auto& base = runs[against_first ? 0 : k - 1];
+                const double end = std::min(base.rows.history.back().eps_a, r.rows.history.back().eps_a);
+                h = p::halving_check(up_to(base.rows, end), up_to(r.rows, end), 1.0, "knob");
                 against = fmt::format("to {:.2g} %: peak {} %, residual {} %, broken {} / {} points: {}", 100 * end,
                                       pct(h.peak_change), pct(h.residual_change), pct(h.broken_change[0]),
                                       pct(h.broken_change[1]), passes(h) ? "passes" : "FAILS");
                 auto j = h.to_json();
-                j.string("coarser", runs[k - 1].dir).string("finer", r.dir).number("strain_range_end", end);
+                j.string("coarser", base.dir).string("finer", r.dir).number("strain_range_end", end);
                 checks.push_back(j);
             }
-            fmt::print("| {} | {:.2f} %{} | {:.0f} at {:.2f} % | {} | {} / {} % | {} / {} % | {} ({}) | {} | {} |\n",
+            print_if("runs", fmt::format("| {} | {:.2f} %{} | {:.0f} at {:.2f} % | {} | {} / {} % | {} / {} % | {} ({}) | {} | {} |\n",
                        r.label, 100 * r.rows.history.back().eps_a, r.finished ? "" : " (running)", own.peak_q / 1e3,
                        100 * own.eps_a_at_peak,
                        std::isfinite(own.residual_q) ? fmt::format("{:.0f}", own.residual_q / 1e3) : "-", pct(ev5, 2),
                        pct(ev10, 2), pct(b1), pct(b5),
-                       whole(r.shear_steps), whole(r.relax_steps), whole(r.wall_seconds), against);
+                       whole(r.shear_steps), whole(r.relax_steps), whole(r.wall_seconds), against));
             csv += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.0f},{:.0f},{:.0f},{:.1f},{},{},{},{},{}\n",
                                r.dir, r.finished ? 1 : 0, own.history.back().eps_a, own.peak_q, own.eps_a_at_peak,
                                own.residual_q, ev5, ev10, b1, b5, r.shear_steps, r.relax_steps, r.capped,
@@ -226,15 +265,16 @@ int main(int argc, char** argv) {
                                k ? fmt::format("{:.6g}", h.broken_change[1]) : "", k ? (passes(h) ? "1" : "0") : "");
         }
         // What each run cost: before shear (generation, consolidation) and in it.
-        fmt::print("\nCost (timing.csv; a resumed run's pieces summed):\n\n| run | before shear (s) | shear (s) | shear steps | "
-                   "shear steps/s |\n|---|---|---|---|---|\n");
+        if (all) fmt::print("\nCost (timing.csv; a resumed run's pieces summed):\n\n");
+        print_if("cost", "| run | before shear (s) | shear (s) | shear steps | shear steps/s |\n|---|---|---|---|---|\n");
         for (const auto& r : runs)
-            fmt::print("| {} | {} | {} | {} | {} |\n", std::filesystem::path(r.dir).filename().string(),
-                       whole(r.wall_before_shear), whole(r.wall_shear), whole(r.timed_shear_steps),
-                       whole(r.timed_shear_steps / std::max(r.wall_shear, 1e-9)));
+            print_if("cost", fmt::format("| {} | {} | {} | {} | {} |\n", std::filesystem::path(r.dir).filename().string(),
+                                         whole(r.wall_before_shear), whole(r.wall_shear), whole(r.timed_shear_steps),
+                                         whole(r.timed_shear_steps / std::max(r.wall_shear, 1e-9))));
         // Where the equilibrium driver's holds go: median and mean holding steps per increment by
         // strain band (elastic, peak cascade, softening), from increments.csv.
         const std::vector<double> bands{0, 5e-4, 2e-3, 0.01, 0.03, 0.06, 0.10, 0.15, 1.0};
+        std::string holds_text;
         bool header = false;
         for (const auto& r : runs) {
             const std::string file = r.dir + "/increments.csv";
@@ -242,14 +282,15 @@ int main(int argc, char** argv) {
             const auto rows = m::detail::read_numeric_csv(
                 file, {"eps_begin", "eps_end", "step_begin", "move_steps", "relax_steps", "broken"});
             if (!header) {
-                fmt::print("\nHolding steps per increment (median / mean; bonds broken) by axial strain band:\n\n| run |");
-                for (std::size_t b = 0; b + 2 < bands.size(); ++b) fmt::print(" {:g}-{:g} % |", 100 * bands[b], 100 * bands[b + 1]);
-                fmt::print(" moves (steps) |\n|---|");
-                for (std::size_t b = 0; b + 2 < bands.size(); ++b) fmt::print("---|");
-                fmt::print("---|\n");
+                if (all) holds_text += "\nHolding steps per increment (median / mean; bonds broken) by axial strain band:\n\n";
+                holds_text += "| run |";
+                for (std::size_t b = 0; b + 2 < bands.size(); ++b) holds_text += fmt::format(" {:g}-{:g} % |", 100 * bands[b], 100 * bands[b + 1]);
+                holds_text += fmt::format(" moves (steps) |\n|---|");
+                for (std::size_t b = 0; b + 2 < bands.size(); ++b) holds_text += fmt::format("---|");
+                holds_text += fmt::format("---|\n");
                 header = true;
             }
-            fmt::print("| {} |", std::filesystem::path(r.dir).filename().string());
+            holds_text += fmt::format("| {} |", std::filesystem::path(r.dir).filename().string());
             std::vector<double> moves;
             for (std::size_t b = 0; b + 2 < bands.size(); ++b) {
                 std::vector<double> holds;
@@ -261,17 +302,18 @@ int main(int argc, char** argv) {
                         moves.push_back(row[3]);
                     }
                 if (holds.empty()) {
-                    fmt::print(" - |");
+                    holds_text += fmt::format(" - |");
                     continue;
                 }
                 double mean = 0;
                 for (double h : holds) mean += h / double(holds.size());
                 std::nth_element(holds.begin(), holds.begin() + std::ptrdiff_t(holds.size() / 2), holds.end());
-                fmt::print(" {:.0f} / {:.0f}; {:.0f} |", holds[holds.size() / 2], mean, broken);
+                holds_text += fmt::format(" {:.0f} / {:.0f}; {:.0f} |", holds[holds.size() / 2], mean, broken);
             }
             std::nth_element(moves.begin(), moves.begin() + std::ptrdiff_t(moves.size() / 2), moves.end());
-            fmt::print(" {:.0f} |\n", moves.empty() ? 0.0 : moves[moves.size() / 2]);
+            holds_text += fmt::format(" {:.0f} |\n", moves.empty() ? 0.0 : moves[moves.size() / 2]);
         }
+        print_if("holds", holds_text);
         if (!csv_path.empty()) mhbs::io::write_file_atomically(csv_path, csv);
         if (!json_path.empty()) {
             std::string text = "[\n";

@@ -48,6 +48,12 @@ endif()
 if(TARGET convergence)
   add_test(NAME tools.convergence_applies_the_library_tolerances
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/convergence_tool.sh $<TARGET_FILE:convergence> ${CMAKE_CURRENT_BINARY_DIR}/convergence_tool)
+  # The docs' generated tables against the tracked results they come from, and the checker itself.
+  add_test(NAME docs.generated_tables_match_their_results
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/docs_tables.sh --check $<TARGET_FILE_DIR:convergence>)
+  add_test(NAME docs.table_check_fails_on_an_edited_results_file
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/docs_tables_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:convergence>
+            ${CMAKE_CURRENT_BINARY_DIR}/docs_tables_test)
 endif()
 
 add_subdirectory(compile_fail)
