@@ -27,6 +27,7 @@ public:
     arguments(std::string program, std::string summary, std::vector<option> options)
         : program_(std::move(program)), summary_(std::move(summary)), options_(std::move(options)) {
         options_.push_back({"help", "", "show this help", true});
+        options_.push_back({"help-markdown", "", "the options as a Markdown table (what docs/ embeds), then exit", true});
     }
 
     /// Parses argv; throws usage_error on anything it does not know.
@@ -56,7 +57,8 @@ public:
         }
     }
 
-    [[nodiscard]] bool help() const { return has("help"); }
+    /// --help or --help-markdown: print usage() and stop.
+    [[nodiscard]] bool help() const { return has("help") || has("help-markdown"); }
     /// The names of the options given, in name order.
     [[nodiscard]] std::vector<std::string> given() const {
         std::vector<std::string> names;
@@ -88,7 +90,25 @@ public:
         return (long long)v;
     }
 
+    /// The help text, or with --help-markdown the options as a Markdown table (docs/ embeds it
+    /// through scripts/docs_tables.sh, so the docs' option list cannot fall behind the program).
     [[nodiscard]] std::string usage() const {
+        if (has("help-markdown")) {
+            auto cell = [](std::string t) {
+                std::string out;
+                for (char c : t) {
+                    if (c == '|') out += '\\';
+                    out += c == '\n' ? ' ' : c;
+                }
+                return out;
+            };
+            std::string s = "| option | meaning |\n|---|---|\n";
+            for (const auto& o : options_) {
+                const std::string left = o.flag ? fmt::format("--{}", o.name) : fmt::format("--{} {}", o.name, o.value_hint);
+                s += fmt::format("| `{}` | {} |\n", cell(left), cell(o.help));
+            }
+            return s;
+        }
         std::string s = fmt::format("{}\n\nusage: {} [options]\n\noptions:\n", summary_, program_);
         for (const auto& o : options_) {
             const std::string left = o.flag ? fmt::format("--{}", o.name) : fmt::format("--{} {}", o.name, o.value_hint);

@@ -41,4 +41,9 @@ OMP_NUM_THREADS=1 "$biaxial" --particles 60 --strain-rate 2 --max-strain 0.0005 
 [[ -s $dir/short/summary.json ]] || fail "the short run wrote no summary.json"
 rows=$(($(wc -l <"$dir/short/history.csv") - 1))
 ((rows >= 10)) || fail "the short run has $rows history rows, expected at least 10"
-echo "refusals named their options; --max-strain 0.0005 alone ran with $rows rows"
+# --help-markdown (the table docs/biaxial.md embeds) lists every option --help lists, and runs nothing.
+n_help=$("$biaxial" --help | grep -c '^  --')
+n_md=$("$biaxial" --help-markdown --out "$dir/help_md" | grep -c '^| `--')
+((n_help > 40 && n_md == n_help)) || fail "--help lists $n_help options, --help-markdown $n_md"
+[[ ! -e $dir/help_md ]] || fail "--help-markdown ran a test"
+echo "refusals named their options; --max-strain 0.0005 alone ran with $rows rows; $n_md options in both helps"
