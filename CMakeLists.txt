@@ -53,13 +53,13 @@ target_compile_options(mhbs_own_flags INTERFACE -Wall -Wextra -Wpedantic
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 # No errno from sqrt and no trapping on 1/0 in a select: without these GCC keeps branches in the
 # contact and integration loops and does not vectorise them (results are unchanged: mhbs reads no
-# errno and installs no FP trap handler). Consumers are advised to add them too (docs/performance.md).
+# errno and installs no FP trap handler). Consumers are advised to add them too (docs/performance.md, "What the compiler vectorises").
 target_compile_options(mhbs_own_flags INTERFACE -fno-math-errno -fno-trapping-math)
 if(MHBS_NATIVE)
   target_compile_options(mhbs_own_flags INTERFACE -march=native)
   # 256-bit vectors even where AVX-512 exists: the contact loop is made of indexed loads, and on
-  # this machine (AMD EPYC, AVX-512) its 512-bit gathers ran 14 % slower per contact row
-  # (docs/performance.md). Set MHBS_VECTOR_WIDTH to 512 to compare.
+  # an AVX-512 machine (AMD EPYC, Zen 5; machine B of docs/performance.md) its 512-bit gathers ran
+  # 14 % slower per contact row (docs/performance.md, "What the compiler vectorises"). Set MHBS_VECTOR_WIDTH to 512 to compare.
   set(MHBS_VECTOR_WIDTH 256 CACHE STRING "Preferred vector width in bits for our own targets (256 or 512)")
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-mprefer-vector-width=${MHBS_VECTOR_WIDTH} MHBS_HAS_PREFER_VECTOR_WIDTH)

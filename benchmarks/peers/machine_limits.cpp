@@ -1,4 +1,4 @@
-// Machine limits for the roofline-style headroom estimate in docs/performance.md:
+// Machine limits for docs/performance.md ("The machine", "Distance to the roofline, per scene"):
 //   copy: STREAM-like copy b[i] = a[i] of 2^25 doubles (256 MiB per array, memory-resident), best of
 //         10, counted as 16 bytes per element (read + write, STREAM's convention; write-allocate
 //         traffic not counted); with an argument BYTES, also the same copy over two arrays of
