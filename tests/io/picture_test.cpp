@@ -341,6 +341,36 @@ TEST_CASE("the drawn breakage rate counts broken bonds per % of axial strain ove
     CHECK(y[5] == Approx(300.0));
 }
 
+TEST_CASE("the breakage-rate panel's axis starts at zero and its interval fits a short test", "[io][picture]") {
+    // A test stopped at 0.3 %: 31 rows 1e-4 apart, bonds formed 1000; 50 bonds break per row up to
+    // 0.1 %, 2 per row after. Interval: 0.3 % / 20 = 1.5e-4 (between the 1e-4 row and 0.1 %).
+    // Each drawn interval spans two rows (2e-4, the first span of at least 1.5e-4). Rates: 50 per
+    // 1e-4 of strain = 50 / 0.01 % = 5,000 per %, and 2 per 1e-4 = 200 per %; drawn from the data
+    // alone the axis began near 200, where the quiet intervals sat on the floor and looked like none.
+    mhbs::protocol::biaxial_result res;
+    res.bonds_initial = 1000;
+    res.history.resize(31);
+    std::int64_t broken = 0;
+    for (std::size_t k = 0; k < res.history.size(); ++k) {
+        if (k > 0) broken += k <= 10 ? 50 : 2;
+        res.history[k].eps_a = 1e-4 * double(k);
+        res.history[k].broken[2] = broken;
+    }
+    CHECK(mhbs::protocol::breakage_rate_interval(res.history) == Approx(1.5e-4));
+    const auto panels = mhbs::protocol::stress_strain_charts(res);
+    REQUIRE(panels.size() == 2);
+    REQUIRE(panels[1].y2_range.has_value());
+    CHECK(panels[1].y2_range->lo == 0.0);
+    CHECK(panels[1].y2_range->hi == Approx(1.05 * 5000.0));
+    CHECK(panels[1].lines[1].name.find("per 0.015 % interval") != std::string::npos);
+    // A 15 % test keeps 0.1 % intervals; an unbonded one has no rate panel.
+    std::vector<mhbs::protocol::biaxial_sample> long_test(2);
+    long_test[1].eps_a = 0.15;
+    CHECK(mhbs::protocol::breakage_rate_interval(long_test) == Approx(1e-3));
+    res.bonds_initial = 0;
+    CHECK(mhbs::protocol::stress_strain_charts(res).size() == 1);
+}
+
 TEST_CASE("png conversion fails softly for a missing input", "[io][picture]") {
     const scratch_dir dir("png");
     CHECK_FALSE(mhbs::io::svg_to_png(dir.file("missing 'quoted'.svg"), dir.file("out.png")));

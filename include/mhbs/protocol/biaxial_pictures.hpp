@@ -4,6 +4,7 @@
 // rsvg-convert when it is installed.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <utility>
@@ -62,19 +63,29 @@ inline std::pair<std::vector<double>, std::vector<double>> breakage_rate_steps(c
     return xy;
 }
 
+/// The interval over which the drawn breakage rate counts: a twentieth of the strain the test
+/// reached, between one history row of 1e-4 and 0.1 % (a 15 % test gets 150 steps of 0.1 %, a test
+/// stopped at 0.3 % 20 steps of 0.015 % instead of three).
+[[nodiscard]] inline double breakage_rate_interval(const std::vector<biaxial_sample>& history) noexcept {
+    const double reached = history.empty() ? 0.0 : history.back().eps_a;
+    return std::clamp(reached / 20.0, 1e-4, 1e-3);
+}
+
 /// Two panels on one axial-strain axis: q with eps_v, then q with the bond breakage rate
 /// dN/d eps_a (spec section 8; the source draws the rate against the stress-strain curve).
-inline void write_stress_strain_chart(const biaxial_result& res, const std::string& directory) {
+inline std::vector<io::chart> stress_strain_charts(const biaxial_result& res) {
     io::series q{"q", {}, {}, "#1f77b4"};
     io::series ev{"eps_v", {}, {}, "#d62728", true, true};
-    io::series rate{"bond breakage rate dN/d eps_a (per 0.1 % interval)", {}, {}, "#2ca02c", true};
+    const double interval = breakage_rate_interval(res.history);
+    io::series rate{fmt::format("bond breakage rate dN/d eps_a (per {:g} % interval)", 100 * interval), {}, {},
+                    "#2ca02c", true};
     for (const auto& m : res.history) {
         q.x.push_back(100 * m.eps_a);
         q.y.push_back(m.q / 1e3);
         ev.x.push_back(100 * m.eps_a);
         ev.y.push_back(100 * m.eps_v);
     }
-    const auto steps = breakage_rate_steps(res.history, 1e-3);
+    const auto steps = breakage_rate_steps(res.history, interval);
     rate.x = steps.first;
     rate.y = steps.second;
     io::chart top;
@@ -90,8 +101,16 @@ inline void write_stress_strain_chart(const biaxial_result& res, const std::stri
         bottom.title = "Bond breakage rate against q";
         bottom.y2_label = "broken bonds per % axial strain";
         bottom.lines = {q, rate};
+        // A rate axis from its smallest value made a quiet interval look like none at all.
+        const double most = rate.y.empty() ? 0.0 : *std::max_element(rate.y.begin(), rate.y.end());
+        if (most > 0) bottom.y2_range = io::axis_range{0.0, 1.05 * most};
         panels.push_back(bottom);
     }
+    return panels;
+}
+
+inline void write_stress_strain_chart(const biaxial_result& res, const std::string& directory) {
+    const auto panels = stress_strain_charts(res);
     const std::string svg = directory + "/stress_strain.svg";
     io::write_stacked_charts_svg(panels, svg, 900, panels.size() > 1 ? 480 : 600);
     io::svg_to_png(svg, directory + "/stress_strain.png");
