@@ -254,7 +254,7 @@ int main(int argc, char** argv) {
                 checks.push_back(j);
             }
             print_if("runs", fmt::format("| {} | {:.2f} %{} | {:.0f} at {:.2f} % | {} | {} / {} % | {} / {} % | {} ({}) | {} | {} |\n",
-                       r.label, 100 * r.rows.history.back().eps_a, r.finished ? "" : " (running)", own.peak_q / 1e3,
+                       r.label, 100 * r.rows.history.back().eps_a, r.finished ? "" : " (unfinished)", own.peak_q / 1e3,
                        100 * own.eps_a_at_peak,
                        std::isfinite(own.residual_q) ? fmt::format("{:.0f}", own.residual_q / 1e3) : "-", pct(ev5, 2),
                        pct(ev10, 2), pct(b1), pct(b5),

@@ -36,7 +36,7 @@ folder a 1000 500 800 600
 folder b 960 500 760 600
 "$conv" "$dir/a" "$dir/b" >"$dir/ab.txt" 2>&1 || fail "convergence a b: $(cat "$dir/ab.txt")"
 grep -q "peak 4.2 %, residual 0.0 %, broken 4.0 / 0.0 points: passes" "$dir/ab.txt" || fail "a b: $(cat "$dir/ab.txt")"
-grep -q "(running)" "$dir/ab.txt" || fail "a folder without summary.json is not shown as running: $(cat "$dir/ab.txt")"
+grep -q "(unfinished)" "$dir/ab.txt" || fail "a folder without summary.json is not shown as unfinished: $(cat "$dir/ab.txt")"
 
 # 3: peak 1000 -> 950 kPa is 5.26 %: fails.
 folder c 950 500 800 600
