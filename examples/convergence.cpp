@@ -288,9 +288,9 @@ int main(int argc, char** argv) {
                 if (all) holds_text += "\nHolding steps per increment (median / mean; bonds broken) by axial strain band:\n\n";
                 holds_text += "| run |";
                 for (std::size_t b = 0; b + 2 < bands.size(); ++b) holds_text += fmt::format(" {:g}-{:g} % |", 100 * bands[b], 100 * bands[b + 1]);
-                holds_text += fmt::format(" moves (steps) |\n|---|");
-                for (std::size_t b = 0; b + 2 < bands.size(); ++b) holds_text += fmt::format("---|");
-                holds_text += fmt::format("---|\n");
+                holds_text += " moves (steps) |\n|---|";
+                for (std::size_t b = 0; b + 2 < bands.size(); ++b) holds_text += "---|";
+                holds_text += "---|\n";
                 header = true;
             }
             holds_text += fmt::format("| {} |", std::filesystem::path(r.dir).filename().string());
@@ -305,7 +305,7 @@ int main(int argc, char** argv) {
                         moves.push_back(row[3]);
                     }
                 if (holds.empty()) {
-                    holds_text += fmt::format(" - |");
+                    holds_text += " - |";
                     continue;
                 }
                 double mean = 0;

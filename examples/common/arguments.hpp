@@ -103,21 +103,20 @@ public:
                 return out;
             };
             std::string s = "| option | meaning |\n|---|---|\n";
-            for (const auto& o : options_) {
-                const std::string left = o.flag ? fmt::format("--{}", o.name) : fmt::format("--{} {}", o.name, o.value_hint);
-                s += fmt::format("| `{}` | {} |\n", cell(left), cell(o.help));
-            }
+            for (const auto& o : options_) s += fmt::format("| `{}` | {} |\n", cell(label(o)), cell(o.help));
             return s;
         }
         std::string s = fmt::format("{}\n\nusage: {} [options]\n\noptions:\n", summary_, program_);
-        for (const auto& o : options_) {
-            const std::string left = o.flag ? fmt::format("--{}", o.name) : fmt::format("--{} {}", o.name, o.value_hint);
-            s += fmt::format("  {:<30} {}\n", left, o.help);
-        }
+        for (const auto& o : options_) s += fmt::format("  {:<30} {}\n", label(o), o.help);
         return s;
     }
 
 private:
+    /// "--name" for a flag, "--name VALUE-HINT" otherwise: the left column of both helps.
+    static std::string label(const option& o) {
+        return o.flag ? fmt::format("--{}", o.name) : fmt::format("--{} {}", o.name, o.value_hint);
+    }
+
     std::string program_, summary_;
     std::vector<option> options_;
     std::map<std::string, std::string> values_;
