@@ -4,10 +4,12 @@
 // sees the same discs; runs are short (a few per cent of axial strain at 2 1/s) to keep CI fast.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -100,14 +102,79 @@ TEST_CASE("generation reaches the target void ratio with even layers and small o
         hi = std::max(hi, e);
     }
     INFO("layer void ratios from " << lo << " to " << hi);
-    CHECK(hi - lo < 0.01);  // within one percentage point of void ratio of each other
+    // Grown layers (not each compacted against its own lid) keep the sampling noise of 300-disc
+    // layers: seeds 1-5 spread 0.009 to 0.021 (0.005 when every interface was a loose wall strip);
+    // at 24,000 discs the spread is within the spec's 1 % (tests/generation).
+    CHECK(hi - lo < 0.025);
     CHECK(g.max_overlap < 0.025);
     CHECK(specimen().max_overlap < 0.025);
+}
+
+TEST_CASE("generated layers meet without a loose strip at their interfaces", "[protocol][specimen]") {
+    // Solid fraction in 40 bands (1.4 D50 each at 1,500 discs). A layer dropped onto the flat top
+    // its lid left packs against it as against a wall: seeds 1-5 had the four bands around each
+    // interface 0.043-0.050 looser than the rest of the interior, and single bands down to
+    // 0.667-0.675, like the band at a platen (0.65). Measured since (skin re-dropped, layers grown):
+    // 0.007-0.028 and at least 0.720. A random packing's own bands at this size scatter by about
+    // 0.02, so the bounds sit between the two.
+    const int bins = 40, layers = 5;
+    for (std::uint64_t seed : {1, 4}) {
+        auto s = mhbs::specimen::generation_settings::for_particles(1500);
+        s.seed = seed;
+        const auto g = mhbs::specimen::generate_specimen(s);
+        const auto f = mhbs::specimen::solid_fraction_profile(g.discs, bins);
+        REQUIRE(f.size() == std::size_t(bins));
+        double near = 0, rest = 0, loosest = 1;
+        int n_near = 0, n_rest = 0;
+        for (int b = 1; b < bins - 1; ++b) {  // the platens' own loose bands excluded
+            bool at_interface = false;
+            for (int i = 1; i < layers; ++i) at_interface |= std::abs(b - i * bins / layers + 0.5) < 2;
+            if (at_interface) {
+                near += f[std::size_t(b)];
+                ++n_near;
+                loosest = std::min(loosest, f[std::size_t(b)]);
+            } else {
+                rest += f[std::size_t(b)];
+                ++n_rest;
+            }
+        }
+        REQUIRE(n_near == 16);
+        INFO("seed " << seed << ": interface bands " << near / n_near << ", others " << rest / n_rest << ", loosest "
+                     << loosest);
+        CHECK(rest / n_rest - near / n_near < 0.035);
+        CHECK(loosest > 0.70);
+    }
+}
+
+TEST_CASE("the solid fraction profile integrates the discs exactly", "[protocol][specimen]") {
+    // One disc of radius 1 centred at height 1 in a 4 x 2 box: the lower band [0, 1] holds half its
+    // area, pi / 2, over a band area of 4, so both bands read pi / 8 = 0.392699...
+    mhbs::packing p;
+    p.add(2.0, 1.0, 1.0);
+    p.box_x1 = 4.0;
+    p.box_y1 = 2.0;
+    const auto f = mhbs::specimen::solid_fraction_profile(p, 2);
+    REQUIRE(f.size() == 2);
+    CHECK(f[0] == Approx(std::numbers::pi / 8).epsilon(1e-12));
+    CHECK(f[1] == Approx(std::numbers::pi / 8).epsilon(1e-12));
+    // Four bands: [0, 0.5] holds the cap of height 0.5, acos(0.5) - 0.5 sqrt(0.75) = 0.614185, over 2.
+    const auto q = mhbs::specimen::solid_fraction_profile(p, 4);
+    CHECK(q[0] == Approx((std::acos(0.5) - 0.5 * std::sqrt(0.75)) / 2.0).epsilon(1e-12));
+    CHECK(q[0] + q[1] == Approx(std::numbers::pi / 8 * 2).epsilon(1e-12));
 }
 
 TEST_CASE("an unreachable void ratio is refused before any work", "[protocol][specimen]") {
     auto s = mhbs::specimen::generation_settings::for_particles(300, 0.1);
     CHECK_THROWS_WITH(mhbs::specimen::generate_specimen(s), Catch::Matchers::Contains("specimen.void_ratio"));
+    auto g = mhbs::specimen::generation_settings::for_particles(300);
+    g.drop_scale = 0.3;
+    CHECK_THROWS_WITH(g.validate(), Catch::Matchers::Contains("specimen.drop_scale") && Catch::Matchers::Contains("[0.5, 1]"));
+    g.drop_scale = 0.65;
+    g.skin = -1;
+    CHECK_THROWS_WITH(g.validate(), Catch::Matchers::Contains("specimen.skin") && Catch::Matchers::Contains("[0, 3]"));
+    g.skin = 1;
+    g.growth_stages = -2;
+    CHECK_THROWS_WITH(g.validate(), Catch::Matchers::Contains("specimen.growth_stages"));
 }
 
 TEST_CASE("loading rates out of range are refused, naming the parameter and its range", "[protocol][errors]") {
