@@ -104,7 +104,7 @@ TEST_CASE("golden: a seeded bonded biaxial run has its recorded hash with 1, 2 a
     const auto one = biaxial_run_hash(1);
     CHECK(biaxial_run_hash(2) == one);
     CHECK(biaxial_run_hash(4) == one);
-    if (golden_build) CHECK(one == 0xe25edae95dbcdeceull);
+    if (golden_build) CHECK(one == 0x4b918c14cb42fee8ull);
     else WARN("not the project's Release flags on x86-64 with FMA: the recorded hash does not apply; only the thread counts are compared");
 }
 

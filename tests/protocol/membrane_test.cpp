@@ -111,3 +111,28 @@ TEST_CASE("a chain disc pushed past a platen line is held by the platen, and the
     // Disc 2, inside the platens, feels only the stretched spring to disc 1, downward.
     CHECK(left.fy[2] == Approx(-6e6 * (l + 4e-4)).epsilon(1e-9));
 }
+
+TEST_CASE("the specimen area of a membrane: straight sides by hand, a kink adds only its triangle", "[protocol][membrane]") {
+    mhbs::boundary::membrane_settings s;
+    mhbs::boundary::flexible_membrane m(s, 0.0, 0.0, 0.1, 0.2);
+    auto& left = m.chains()[0];
+    const auto& right = m.chains()[1];
+    const double rc = s.disc_radius;
+    // Straight chains: the rectangle between the discs' inner edges, (x_R - x_L - 2 rc) times the
+    // height between the end discs' centres.
+    const double width = right.x[0] - left.x[0] - 2 * rc, height = left.y.back() - left.y.front();
+    CHECK(m.specimen_area() == Approx(width * height).epsilon(1e-12));
+    // Disc 10 of the left chain pushed out by d (a bulge): the centres' polygon gains two
+    // triangles of base d, d (y11 - y9) / 2, and the chain grows by 2 (sqrt(s^2 + d^2) - s) for a
+    // spacing s, which takes rc times that off the strip.
+    const double d = 3e-3, spacing = left.y[10] - left.y[9];
+    const double gain = d * (left.y[11] - left.y[9]) / 2 - rc * 2 * (std::hypot(spacing, d) - spacing);
+    left.x[10] -= d;
+    CHECK(m.specimen_area() == Approx(width * height + gain).epsilon(1e-12));
+    // Folded back onto disc 9 (a kink, whose own normal points anywhere): the centres' polygon
+    // runs 9, 9, 11 and is straight again, and the chain is as long as before, so the area is the
+    // straight chain's.
+    left.x[10] = left.x[9];
+    left.y[10] = left.y[9];
+    CHECK(m.specimen_area() == Approx(width * height).epsilon(1e-12));
+}

@@ -150,25 +150,26 @@ public:
                            s_.confining / 1e3);
     }
 
-    /// Specimen area: the polygon through the chains' inner edges, closed along the platens.
+    /// Specimen area: the polygon through the chain discs' centres, closed along the platens, less
+    /// a strip one chain-disc radius wide along each chain. To first order this is the polygon
+    /// through the discs' inner edges, which this used to build by offsetting each disc along its
+    /// own normal; but a folded chain's kink has no normal, and eps_v of a 1,500-disc run jumped
+    /// by 0.3 % within one history row and back 28 rows later. A fold of one spacing now changes
+    /// the area by about 2 rc^2 (3e-5 of that specimen's area).
     [[nodiscard]] double specimen_area() const noexcept {
-        std::vector<std::array<double, 2>> poly;
-        for (int side = 0; side < 2; ++side) {
-            const chain& c = chains_[side];
-            const std::size_t n = c.x.size();
-            for (std::size_t q = 0; q < n; ++q) {
-                const std::size_t k = side == 0 ? q : n - 1 - q;  // left bottom-up, right top-down
-                const auto [nx, ny] = inward_normal(side, k);
-                poly.push_back({c.x[k] + s_.disc_radius * nx, c.y[k] + s_.disc_radius * ny});
-            }
-        }
         double a = 0;
-        for (std::size_t k = 0; k < poly.size(); ++k) {
-            const auto& p = poly[k];
-            const auto& q = poly[(k + 1) % poly.size()];
-            a += p[0] * q[1] - q[0] * p[1];
-        }
-        return -0.5 * a;  // the polygon runs clockwise
+        const auto edge = [&a](double x0, double y0, double x1, double y1) { a += x0 * y1 - x1 * y0; };
+        const chain& l = chains_[0];
+        const chain& r = chains_[1];
+        // Clockwise: up the left chain, across the top, down the right chain, back along the bottom.
+        for (std::size_t k = 0; k + 1 < l.x.size(); ++k) edge(l.x[k], l.y[k], l.x[k + 1], l.y[k + 1]);
+        edge(l.x.back(), l.y.back(), r.x.back(), r.y.back());
+        for (std::size_t k = r.x.size() - 1; k > 0; --k) edge(r.x[k], r.y[k], r.x[k - 1], r.y[k - 1]);
+        edge(r.x.front(), r.y.front(), l.x.front(), l.y.front());
+        double strips = 0;
+        for (const chain* c : {&l, &r})
+            for (std::size_t k = 0; k + 1 < c->x.size(); ++k) strips += std::hypot(c->x[k + 1] - c->x[k], c->y[k + 1] - c->y[k]);
+        return -0.5 * a - s_.disc_radius * strips;
     }
 
     /// Mean specimen width, area / height.
