@@ -112,6 +112,16 @@ TEST_CASE("nice ticks use 1-2-5 steps and cover the range", "[io][picture]") {
         CHECK(mhbs::io::tick_label(t.values.back(), t) == "3e+06");
     }
     {
+        // q at O 3 kPa below zero, and a last row at 15.000001 % strain: no extra step for either.
+        const auto q = nice_ticks(-3e3, 2.7e6);
+        CHECK(q.lo == 0.0);
+        CHECK(q.hi == 3e6);
+        const auto x = nice_ticks(0.0, 15.000001);
+        CHECK(x.hi == 15.0);
+        // 3 % of a step beyond is a step more.
+        CHECK(nice_ticks(-3e4, 2.7e6).lo == -1e6);
+    }
+    {
         const auto t = nice_ticks(5.0, 5.0);  // a flat series still gets an axis
         CHECK(t.lo < 5.0);
         CHECK(t.hi > 5.0);
@@ -125,8 +135,8 @@ TEST_CASE("nice ticks use 1-2-5 steps and cover the range", "[io][picture]") {
         INFO("range " << a << " .. " << b << " step " << t.step);
         CHECK(t.values.size() >= 4);
         CHECK(t.values.size() <= 10);
-        CHECK(t.lo <= a);
-        CHECK(t.hi >= b);
+        CHECK(t.lo <= a + 0.02 * t.step);
+        CHECK(t.hi >= b - 0.02 * t.step);
         const double mant = t.step / std::pow(10.0, std::floor(std::log10(t.step) + 1e-12));
         CHECK((mant == Approx(1) || mant == Approx(2) || mant == Approx(5)));
     }

@@ -110,8 +110,12 @@ struct decimal_step {
     t.step = st.value();
     t.decimals = std::max(0, -st.exponent);
     constexpr double slack = 1e-9;
-    const long k0 = static_cast<long>(extend ? std::floor(lo / t.step + slack) : std::ceil(lo / t.step - slack));
-    const long k1 = static_cast<long>(extend ? std::ceil(hi / t.step - slack) : std::floor(hi / t.step + slack));
+    // A widened axis does not add a whole step for data a hair beyond a tick: q at O a few kPa below
+    // zero took the q axis of every stress-strain chart down to -1,000 kPa, and a last row at
+    // 15.000001 % took the strain axis to 20 %. Up to 2 % of a step may lie outside (a pixel or two).
+    constexpr double overhang = 0.02;
+    const long k0 = static_cast<long>(extend ? std::floor(lo / t.step + overhang) : std::ceil(lo / t.step - slack));
+    const long k1 = static_cast<long>(extend ? std::ceil(hi / t.step - overhang) : std::floor(hi / t.step + slack));
     for (long k = k0; k <= k1; ++k) t.values.push_back(st.at(k));
     t.lo = extend ? st.at(k0) : lo;
     t.hi = extend ? st.at(k1) : hi;
@@ -135,7 +139,8 @@ struct decimal_step {
     return detail::nice_decimal_step(span, intervals).value();
 }
 
-/// Ticks covering [lo, hi]: the axis is widened to the enclosing multiples of a 1-2-5 step.
+/// Ticks covering [lo, hi]: the axis is widened to the enclosing multiples of a 1-2-5 step (data
+/// within 2 % of a step beyond a tick stay on that tick).
 /// Example: 0..0.15 -> step 0.05, ticks 0, 0.05, 0.1, 0.15.
 [[nodiscard]] inline axis_ticks nice_ticks(double lo, double hi, int intervals = 5) {
     const axis_range r = detail::usable_range(lo, hi);

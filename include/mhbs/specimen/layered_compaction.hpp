@@ -283,7 +283,7 @@ inline generated_specimen generate_pass(const generation_settings& s, double u1,
         previous_target = target;
         previous_fraction = layer_solid / (s.width * (target - base));
         // Drawn at a reduced radius inside the slot, the layer starts about as loose as random
-        // placement allows (packing fraction about 0.45) everywhere in it, not only near the lid.
+        // placement easily reaches (packing fraction about 0.33) everywhere in it, not only near the lid.
         const double shrink = s.growth_stages > 0 ? s.drop_scale : 1.0;
         std::vector<double> drawn = layer_radii;
         for (double& r : drawn) r *= shrink;
