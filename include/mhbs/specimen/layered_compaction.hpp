@@ -319,7 +319,9 @@ inline generated_specimen generate_pass(const generation_settings& s, double u1,
             const double speed = std::min(travel / (double(s.compaction_steps) * sim.dt()), s.max_lid_speed);
             lid.vy = lid.vx = 0;
             lid.vy = -speed;
-            while (lid.y0 - speed * sim.dt() > target) sim.step();
+            // Stops too when a step cannot move the lid: a slot that came out one rounding above
+            // its target gave a travel of one ulp, a speed whose step vanished, and no end.
+            while (lid.y0 - speed * sim.dt() > target && lid.y0 - speed * sim.dt() < lid.y0) sim.step();
             lid.vy = 0;
             const double shift = target - lid.y0;
             lid.y0 += shift;
