@@ -245,7 +245,8 @@ int main(int argc, char** argv) {
             if (k > 0) {
                 const auto& base = runs[against_first ? 0 : k - 1];
                 const double end = std::min(base.rows.history.back().eps_a, r.rows.history.back().eps_a);
-                h = p::halving_check(up_to(base.rows, end), up_to(r.rows, end), 1.0, "knob");
+                // "setting": the pair differs in any knob; 1 and 0.5 stand for "this run" and "the next".
+                h = p::halving_check(up_to(base.rows, end), up_to(r.rows, end), 1.0, "setting");
                 against = fmt::format("to {:.2g} %: peak {} %, residual {} %, broken {} / {} points: {}", 100 * end,
                                       pct(h.peak_change), pct(h.residual_change), pct(h.broken_change[0]),
                                       pct(h.broken_change[1]), passes(h) ? "passes" : "FAILS");

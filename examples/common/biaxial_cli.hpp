@@ -61,7 +61,8 @@ inline arguments make_arguments() {
             {"dt-safety", "f", "automatic time step as this fraction of dt_crit (default 0.8)", false},
             {"density-scaling", "F", "multiply masses and inertias by F (quasi-static runs; default 1)", false},
             {"preset", "fast|reference|paper",
-             "defaults of --particles, --strain-rate, --dt-safety and --density-scaling (given options win)", false},
+             "defaults of --particles, --strain-rate, --dt-safety, --density-scaling, --loading and the driver's "
+             "tolerances (given options win; docs/speed-accuracy.md, 'Presets')", false},
             {"seed", "n", "random seed of specimen generation (default 1)", false},
             {"no-bonds", "", "the same specimen, unbonded", true},
             {"lcr", "m", "critical bonding distance l_cr (0.6e-3 to 1.5e-3 m; default 6e-4)", false},
@@ -96,19 +97,25 @@ inline arguments make_arguments() {
 }
 
 // Defaults that --preset changes (docs/speed-accuracy.md gives the measured error and cost of each).
-using preset = mhbs_examples::biaxial_defaults;
+struct preset {
+    mhbs_examples::biaxial_defaults common;
+    const char* loading = "constant_rate";
+    double tolerance = 0, side_tolerance = 0;  // 0: the equilibrium driver's own defaults
+};
 
 inline preset preset_from(const arguments& a) {
     const std::string name = a.text("preset", "");
     if (name.empty()) return {};
-    if (name == "fast") return {400, 0.5, 0.95, 1.0};
-    if (name == "reference") return {1500, 0.25, 0.5, 1.0};
-    if (name == "paper") return {24000, 8.33e-4, 0.8, 300.0};  // dt ~1e-5 s after bonding: F = (1e-5 / 5.8e-7)^2
+    if (name == "fast") return {{400, 0.5, 0.95, 1.0}};
+    // The converged run of docs/speed-accuracy.md: the driver's default with its tolerances halved.
+    if (name == "reference") return {{1500, 0.0625, 0.8, 1.0}, "equilibrium", 5.0e-5, 2.5e-3};
+    if (name == "paper") return {{24000, 8.33e-4, 0.8, 300.0}};  // dt ~1e-5 s after bonding: F = (1e-5 / 5.8e-7)^2
     throw usage_error(fmt::format("--preset must be 'fast', 'reference' or 'paper', got '{}'", name));
 }
 
 inline mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
-    mhbs::protocol::biaxial_settings s = mhbs_examples::common_biaxial_settings(a, preset_from(a));
+    const preset chosen = preset_from(a);
+    mhbs::protocol::biaxial_settings s = mhbs_examples::common_biaxial_settings(a, chosen.common);
     s.consolidation_rate = a.number("consolidation-rate", 0.0);  // 0: twice the shear rate
     s.bonds = !a.has("no-bonds");
     s.l_cr = a.number("lcr", 6.0e-4);
@@ -126,12 +133,12 @@ inline mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
         s.time_step.mode = mhbs::time_step_mode::fixed;
         s.time_step.dt = a.number("dt", 0.0);
     }
-    s.loading = mhbs::protocol::loading_from(a.text("loading", "constant_rate"), "--loading");
+    s.loading = mhbs::protocol::loading_from(a.text("loading", chosen.loading), "--loading");
     auto& e = s.equilibrium;
     e.increment = a.number("strain-increment", std::min(e.increment, s.sample_strain));
     e.max_increment = a.number("max-increment", 0.0);
-    e.tolerance = a.number("tolerance", e.tolerance);
-    e.side_tolerance = a.number("side-tolerance", e.side_tolerance);
+    e.tolerance = a.number("tolerance", chosen.tolerance > 0 ? chosen.tolerance : e.tolerance);
+    e.side_tolerance = a.number("side-tolerance", chosen.side_tolerance > 0 ? chosen.side_tolerance : e.side_tolerance);
     e.platen_rate = a.number("platen-rate", e.platen_rate);
     e.max_relax_steps = a.integer("max-relax-steps", e.max_relax_steps);
     const std::string move = a.text("move", "platen");

@@ -41,6 +41,15 @@ OMP_NUM_THREADS=1 "$biaxial" --particles 60 --strain-rate 2 --max-strain 0.0005 
 [[ -s $dir/short/summary.json ]] || fail "the short run wrote no summary.json"
 rows=$(($(wc -l <"$dir/short/history.csv") - 1))
 ((rows >= 10)) || fail "the short run has $rows history rows, expected at least 10"
+# --preset reference is the converged run of docs/speed-accuracy.md: the driver, tolerances halved;
+# an option given explicitly wins over the preset's.
+expect_refused "--preset" --preset bogus
+OMP_NUM_THREADS=1 "$biaxial" --preset reference --particles 60 --max-strain 0.0005 --side-tolerance 4e-3 --threads 1 \
+  --quiet --out "$dir/reference" >"$dir/reference.txt" 2>&1 || fail "--preset reference was refused: $(cat "$dir/reference.txt")"
+tr -d ' \n' <"$dir/reference/summary.json" >"$dir/reference.json"
+for want in '"loading":"equilibrium"' '"tolerance":5.0000000000000002e-05' '"side_tolerance":0.0040000000000000001' '"particles":60'; do
+  grep -q -- "$want" "$dir/reference.json" || fail "--preset reference: summary.json has no $want"
+done
 # --help-markdown (the table docs/biaxial.md embeds) lists every option --help lists, and runs nothing.
 n_help=$("$biaxial" --help | grep -c '^  --')
 n_md=$("$biaxial" --help-markdown --out "$dir/help_md" | grep -c '^| `--')
