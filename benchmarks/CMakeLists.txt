@@ -17,6 +17,6 @@ foreach(name IN ITEMS scaling stability)
 endforeach()
 
 # The speed-accuracy study's compile-time knobs (float, linked cells, Verlet skin) on the biaxial
-# protocol of examples/biaxial.cpp (benchmarks/tradeoff/run_study.sh, docs/speed-accuracy.md).
+# protocol of examples/biaxial.cpp (docs/speed-accuracy.md, "Knobs not re-measured on today's model").
 add_executable(knobs ${CMAKE_CURRENT_SOURCE_DIR}/tradeoff/knobs.cpp)
 target_link_libraries(knobs PRIVATE mhbs::mhbs mhbs_own_flags)

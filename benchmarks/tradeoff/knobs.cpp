@@ -1,5 +1,5 @@
 // knobs: the bonded biaxial test of examples/biaxial.cpp on the compile-time knobs `biaxial` has no
-// option for (docs/speed-accuracy.md, "Tables per knob"; benchmarks/tradeoff/run_study.sh):
+// option for (docs/speed-accuracy.md, "Knobs not re-measured on today's model"):
 //
 //   --scalar float            mhbs::mh_biaxial<float> (Verlet list, skin 1e-3 m)
 //   --neighbour cells         linked cells rebuilt every step (neighbour::linked_cells, skin 0), double
@@ -15,7 +15,7 @@
 // The protocol builds the simulation's settings itself and does not take a skin. The skin scene's
 // policy is therefore neighbour::linked_cells_with_skin with a parameters struct whose default skin is read from
 // `runtime_skin`, set from --skin before the test runs. At --skin 1e-3 it computes what
-// mh_biaxial<double> computes (the same search, the same trigger, the same skin); run_study.sh's
+// mh_biaxial<double> computes (the same search, the same trigger, the same skin); the study's
 // knob rows compare it with `biaxial` itself.
 #include <atomic>
 #include <cstdio>
