@@ -18,5 +18,6 @@ trap 'rm -f "$table"' EXIT
   speed_accuracy/sa1500_aff_i2e-4 speed_accuracy/sa1500_aff_i2e-4_t5e-5 speed_accuracy/sa1500_dt095 \
   speed_accuracy/sa1500_F4 speed_accuracy/sa1500_aff_i25e-6_max2e-4 speed_accuracy/sa1500_aff_i125e-7_max2e-4 speed_accuracy/sa400_default speed_accuracy/sa400_fast >/dev/null
 /usr/bin/python3 "$root/benchmarks/tradeoff/speed_accuracy_figure.py" "$table" "$out" \
-  "Error against cost of the bonded biaxial test (274 K / 10 MPa / 1 MPa, seed 1): each run against the converged grown1500_t5e-5 (1,500 discs, equilibrium driver, tolerance 5e-5); 1,500 discs but the two sa400 runs; binaries of d3eeca9, ed9757b and 2942e9b (docs/speed-accuracy.md)" sa1500_t1.01e-4
+  "Error against cost of the bonded biaxial test (274 K / 10 MPa / 1 MPa, seed 1): each run against the converged grown1500_t5e-5 (1,500 discs, equilibrium driver, tolerance 5e-5); 1,500 discs but the two sa400 runs; binaries of d3eeca9, ed9757b and 2942e9b (docs/speed-accuracy.md)" \
+  "$("$conv" --tolerances)" sa1500_t1.01e-4
 echo "wrote $out"

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -100,7 +101,7 @@ inline arguments make_arguments() {
 struct preset {
     mhbs_examples::biaxial_defaults common;
     const char* loading = "constant_rate";
-    double tolerance = 0, side_tolerance = 0;  // 0: the equilibrium driver's own defaults
+    std::optional<double> tolerance{}, side_tolerance{};  // empty: the equilibrium driver's own defaults
 };
 
 inline preset preset_from(const arguments& a) {
@@ -137,8 +138,8 @@ inline mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
     auto& e = s.equilibrium;
     e.increment = a.number("strain-increment", std::min(e.increment, s.sample_strain));
     e.max_increment = a.number("max-increment", 0.0);
-    e.tolerance = a.number("tolerance", chosen.tolerance > 0 ? chosen.tolerance : e.tolerance);
-    e.side_tolerance = a.number("side-tolerance", chosen.side_tolerance > 0 ? chosen.side_tolerance : e.side_tolerance);
+    e.tolerance = a.number("tolerance", chosen.tolerance.value_or(e.tolerance));
+    e.side_tolerance = a.number("side-tolerance", chosen.side_tolerance.value_or(e.side_tolerance));
     e.platen_rate = a.number("platen-rate", e.platen_rate);
     e.max_relax_steps = a.integer("max-relax-steps", e.max_relax_steps);
     const std::string move = a.text("move", "platen");
