@@ -61,9 +61,9 @@ inline arguments make_arguments() {
             {"dt", "s|auto", "time step: a fixed value (refused above the stability bound) or auto (default)", false},
             {"dt-safety", "f", "automatic time step as this fraction of dt_crit (default 0.8)", false},
             {"density-scaling", "F", "multiply masses and inertias by F (quasi-static runs; default 1)", false},
-            {"preset", "fast|reference|paper",
-             "defaults of --particles, --strain-rate, --dt-safety, --density-scaling, --loading and the driver's "
-             "tolerances (given options win; docs/speed-accuracy.md, 'Presets')", false},
+            {"preset", "fast|reference|full-size|paper",
+             "defaults of --particles, --strain-rate, --dt-safety, --density-scaling, --max-strain, --sample-strain, "
+             "--loading and the driver's knobs (given options win; docs/speed-accuracy.md, 'Presets')", false},
             {"seed", "n", "random seed of specimen generation (default 1)", false},
             {"no-bonds", "", "the same specimen, unbonded", true},
             {"lcr", "m", "critical bonding distance l_cr (0.6e-3 to 1.5e-3 m; default 6e-4)", false},
@@ -102,6 +102,8 @@ struct preset {
     mhbs_examples::biaxial_defaults common;
     const char* loading = "constant_rate";
     std::optional<double> tolerance{}, side_tolerance{};  // empty: the equilibrium driver's own defaults
+    const char* move = "platen";
+    std::optional<double> increment{}, max_increment{};
 };
 
 inline preset preset_from(const arguments& a) {
@@ -111,7 +113,11 @@ inline preset preset_from(const arguments& a) {
     // The converged run of docs/speed-accuracy.md: the driver's default with its tolerances halved.
     if (name == "reference") return {{1500, 0.0625, 0.8, 1.0}, "equilibrium", 5.0e-5, 2.5e-3};
     if (name == "paper") return {{24000, 8.33e-4, 0.8, 300.0}};  // dt ~1e-5 s after bonding: F = (1e-5 / 5.8e-7)^2
-    throw usage_error(fmt::format("--preset must be 'fast', 'reference' or 'paper', got '{}'", name));
+    // The full-size test of docs/biaxial.md: small increments, the setting whose peak cascade
+    // breaks what the source's 5 %/min breaks (docs/calibration.md section 4).
+    if (name == "full-size")
+        return {{24000, 0.0625, 0.8, 1.0, 0.10, 2.0e-4}, "equilibrium", {}, {}, "affine", 2.5e-5, 2.0e-4};
+    throw usage_error(fmt::format("--preset must be 'fast', 'reference', 'full-size' or 'paper', got '{}'", name));
 }
 
 inline mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
@@ -136,13 +142,14 @@ inline mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
     }
     s.loading = mhbs::protocol::loading_from(a.text("loading", chosen.loading), "--loading");
     auto& e = s.equilibrium;
-    e.increment = a.number("strain-increment", std::min(e.increment, s.sample_strain));
-    e.max_increment = a.number("max-increment", 0.0);
+    e.increment = a.number("strain-increment", std::min(chosen.increment.value_or(e.increment), s.sample_strain));
+    // A preset's largest increment shrinks with a short --max-strain, as --sample-strain does.
+    e.max_increment = a.number("max-increment", std::min(chosen.max_increment.value_or(0.0), 0.1 * s.max_strain));
     e.tolerance = a.number("tolerance", chosen.tolerance.value_or(e.tolerance));
     e.side_tolerance = a.number("side-tolerance", chosen.side_tolerance.value_or(e.side_tolerance));
     e.platen_rate = a.number("platen-rate", e.platen_rate);
     e.max_relax_steps = a.integer("max-relax-steps", e.max_relax_steps);
-    const std::string move = a.text("move", "platen");
+    const std::string move = a.text("move", chosen.move);
     if (move == "platen") e.move = mhbs::protocol::move_choice::platen;
     else if (move == "affine") e.move = mhbs::protocol::move_choice::affine;
     else throw usage_error(fmt::format("--move must be 'platen' or 'affine', got '{}'", move));

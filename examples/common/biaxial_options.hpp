@@ -20,6 +20,8 @@ namespace mhbs_examples {
 struct biaxial_defaults {
     long long particles = 1500;
     double strain_rate = 0.0625, dt_safety = 0.8, density_scaling = 1.0;
+    double max_strain = 0.15;
+    double sample_strain = 1.0e-4;  // at most a tenth of max_strain unless given explicitly
 };
 
 /// Specimen size and seed, (T, sigma_w, sigma_3), shear rate and extent, history interval, time
@@ -35,10 +37,10 @@ inline mhbs::protocol::biaxial_settings common_biaxial_settings(const arguments&
     s.water_pressure = a.number("water-pressure", 10.0e6);
     s.confining = a.number("confining", 1.0e6);
     s.strain_rate = a.number("strain-rate", d.strain_rate);
-    s.max_strain = a.number("max-strain", 0.15);
+    s.max_strain = a.number("max-strain", d.max_strain);
     // Defaults adapt to an explicit --max-strain (a short test keeps at least ten rows and a start
     // ramp inside it); only explicit values that conflict are refused, by validate().
-    s.sample_strain = a.number("sample-strain", std::min(1.0e-4, 0.1 * s.max_strain));
+    s.sample_strain = a.number("sample-strain", std::min(d.sample_strain, 0.1 * s.max_strain));
     if (s.max_strain < 2 * s.ramp_strain) s.ramp_strain = 0.5 * s.max_strain;
     s.l_cr = 6.0e-4;
     s.l_min = 0.1 * s.l_cr;

@@ -50,6 +50,15 @@ tr -d ' \n' <"$dir/reference/summary.json" >"$dir/reference.json"
 for want in '"loading":"equilibrium"' '"tolerance":5.0000000000000002e-05' '"side_tolerance":0.0040000000000000001' '"particles":60'; do
   grep -q -- "$want" "$dir/reference.json" || fail "--preset reference: summary.json has no $want"
 done
+# --preset full-size is the full-size test of docs/biaxial.md: small affine increments; with a short
+# --max-strain its largest increment shrinks with the sampling (a tenth of the run), not refused.
+OMP_NUM_THREADS=1 "$biaxial" --preset full-size --particles 60 --max-strain 0.0005 --threads 1 \
+  --quiet --out "$dir/full_size" >"$dir/full_size.txt" 2>&1 || fail "--preset full-size was refused: $(cat "$dir/full_size.txt")"
+tr -d ' \n' <"$dir/full_size/summary.json" >"$dir/full_size.json"
+for want in '"loading":"equilibrium"' '"move":"affine"' '"strain_increment":2.5000000000000001e-05' \
+  '"max_increment":5.0000000000000002e-05' '"particles":60'; do
+  grep -q -- "$want" "$dir/full_size.json" || fail "--preset full-size: summary.json has no $want"
+done
 # --help-markdown (the table docs/biaxial.md embeds) lists every option --help lists, and runs nothing.
 n_help=$("$biaxial" --help | grep -c '^  --')
 n_md=$("$biaxial" --help-markdown --out "$dir/help_md" | grep -c '^| `--')
