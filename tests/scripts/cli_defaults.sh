@@ -59,6 +59,13 @@ for want in '"loading":"equilibrium"' '"move":"affine"' '"strain_increment":2.50
   '"max_increment":5.0000000000000002e-05' '"particles":60'; do
   grep -q -- "$want" "$dir/full_size.json" || fail "--preset full-size: summary.json has no $want"
 done
+# Long enough (0.4 %) for the preset's own largest increment and sampling, 2e-4, to stand unshrunk.
+OMP_NUM_THREADS=1 "$biaxial" --preset full-size --particles 60 --max-strain 0.004 --frame-strain 0 --threads 1 \
+  --quiet --out "$dir/full_size_own" >"$dir/full_size_own.txt" 2>&1 || fail "--preset full-size to 0.4 % was refused"
+tr -d ' \n' <"$dir/full_size_own/summary.json" | grep -q '"max_increment":0.00020000000000000001' ||
+  fail "--preset full-size: its largest increment is not 2e-4"
+second_row=$(sed -n 3p "$dir/full_size_own/history.csv" | cut -d, -f3)
+[[ $second_row == 0.00020000000* || $second_row == 0.00019999999* ]] || fail "--preset full-size: rows not every 2e-4 ($second_row)"
 # --help-markdown (the table docs/biaxial.md embeds) lists every option --help lists, and runs nothing.
 n_help=$("$biaxial" --help | grep -c '^  --')
 n_md=$("$biaxial" --help-markdown --out "$dir/help_md" | grep -c '^| `--')
