@@ -1,8 +1,9 @@
 // convergence: the quasi-static check across result folders of one specimen run at different
 // settings (a constant-rate ladder, or the equilibrium driver's tolerance or increment halved).
 // Each folder after the first is compared with the one before it, as the next halving of a knob,
-// over the strain range both reached, with the tolerances of protocol/rate_check.hpp. Folders of
-// runs still going are read as far as their history goes.
+// over the strain range both reached, with the tolerances of protocol/rate_check.hpp; with --pairs,
+// the folders are one halving per specimen and the seed means are judged (protocol/seed_check.hpp).
+// Folders of runs still going are read as far as their history goes.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "mhbs/io/svg_canvas.hpp"  // write_file_atomically
 #include "mhbs/measure/result_folder.hpp"
 #include "mhbs/protocol/rate_check.hpp"
+#include "mhbs/protocol/seed_check.hpp"
 
 namespace {
 
@@ -161,6 +163,29 @@ double value_at(const p::biaxial_result& r, double eps, double p::biaxial_sample
 std::string pct(double v, int digits = 1) { return std::isfinite(v) ? fmt::format("{:.{}f}", 100 * v, digits) : "-"; }
 /// A whole number, or "-" where a running folder has none yet.
 std::string whole(double v) { return std::isfinite(v) ? fmt::format("{:.0f}", v) : "-"; }
+std::string signed_pct(double v) { return std::isfinite(v) ? fmt::format("{:+.1f}", 100 * v) : "-"; }
+
+/// The check over seeds as a table: one row per quantity, then the verdict.
+std::string seed_table(const p::seed_check_result& r) {
+    std::string t = fmt::format(
+        "| quantity | at the knob (mean of {0}) | at half the knob (mean of {0}) | change of the means | standard "
+        "error | each specimen (knob minus half) | limit | verdict |\n|---|---|---|---|---|---|---|---|\n",
+        r.seeds);
+    auto row = [&](const std::string& name, const p::seed_mean_change& c, bool q) {
+        std::string each;
+        for (double v : c.per_seed) each += (each.empty() ? "" : ", ") + signed_pct(v);
+        const std::string unit = q ? " %" : " points";
+        auto value = [&](double v) { return q ? whole(v / 1e3) : pct(v) + " %"; };
+        t += fmt::format("| {} | {} | {} | {}{} | {}{} | {}{} | {:.0f}{} | {} |\n", name, value(c.mean), value(c.mean_half),
+                         pct(c.change), unit, pct(c.standard_error), unit, each, unit, 100 * c.tolerance, unit,
+                         !std::isfinite(c.change) ? "-" : !c.passes() ? "FAILS" : c.resolved() ? "passes" : "passes, unresolved");
+    };
+    row("peak q (kPa)", r.peak, true);
+    row("residual q (kPa)", r.residual, true);
+    for (std::size_t k = 0; k < r.broken.size(); ++k)
+        row(fmt::format("broken at {:g} % (share of the bonds)", 100 * p::broken_share_strains[k]), r.broken[k], false);
+    return t;
+}
 
 }  // namespace
 
@@ -168,7 +193,7 @@ int main(int argc, char** argv) {
     return mhbs_examples::run_main("convergence", [&] {
         std::vector<std::string> dirs;
         std::string csv_path, json_path, table = "all";
-        bool against_first = false;
+        bool against_first = false, pairs = false;
         for (int k = 1; k < argc; ++k) {
             const std::string a = argv[k];
             if (a == "--tolerances") {
@@ -179,8 +204,8 @@ int main(int argc, char** argv) {
             }
             if (a == "--help") {
                 fmt::print(
-                    "Usage: convergence [--against previous|first] [--table runs|cost|holds] [--csv FILE] [--json FILE]\n"
-                    "                   DIR DIR [DIR...]\n"
+                    "Usage: convergence [--against previous|first | --pairs] [--table runs|cost|holds|seeds] [--csv FILE]\n"
+                    "                   [--json FILE] DIR DIR [DIR...]\n"
                     "       convergence --tolerances\n"
                     "The quasi-static check across biaxial result folders of one specimen: each folder after the\n"
                     "first is the next halving of a knob (strain rate, tolerance or increment) and is compared\n"
@@ -192,9 +217,17 @@ int main(int argc, char** argv) {
                     "during shear (timing.csv) and where the equilibrium driver's holds went (increments.csv);\n"
                     "--table prints that table alone, without its heading (what docs/ embeds and\n"
                     "scripts/docs_tables.sh checks). --csv writes the first table, --json each comparison.\n"
+                    "--pairs: the folders are pairs, a knob's value then its half, each pair on its own specimen\n"
+                    "(seed); each pair is compared as above, then the seed means are (--table seeds): the change\n"
+                    "of the means against the same limits, the standard error of the paired differences beside\n"
+                    "it (\"unresolved\" where twice that error exceeds the limit), and each specimen's own change.\n"
                     "--tolerances prints the three limits (as fractions) and exits.\n",
                     100 * p::peak_tolerance, 100 * p::residual_tolerance, 100 * p::broken_share_tolerance);
                 return 0;
+            }
+            if (a == "--pairs") {
+                pairs = true;
+                continue;
             }
             if (a == "--against") {
                 const std::string v = k + 1 < argc ? argv[++k] : "";
@@ -206,8 +239,8 @@ int main(int argc, char** argv) {
             if (a == "--table") {
                 if (k + 1 >= argc) throw mhbs_examples::usage_error("--table needs runs, cost or holds");
                 table = argv[++k];
-                if (table != "runs" && table != "cost" && table != "holds")
-                    throw mhbs_examples::usage_error(fmt::format("--table must be runs, cost or holds, got '{}'", table));
+                if (table != "runs" && table != "cost" && table != "holds" && table != "seeds")
+                    throw mhbs_examples::usage_error(fmt::format("--table must be runs, cost, holds or seeds, got '{}'", table));
                 continue;
             }
             if (a == "--csv" || a == "--json") {
@@ -219,6 +252,11 @@ int main(int argc, char** argv) {
             dirs.push_back(a);
         }
         if (dirs.size() < 2) throw mhbs_examples::usage_error("give two result folders or more (see --help)");
+        if (pairs && (dirs.size() % 2 != 0 || against_first))
+            throw mhbs_examples::usage_error(fmt::format(
+                "--pairs reads the folders two by two (a knob's value, then its half, per specimen): got {} folders{}",
+                dirs.size(), against_first ? " and --against first" : ""));
+        if (table == "seeds" && !pairs) throw mhbs_examples::usage_error("--table seeds needs --pairs");
         std::vector<run_folder> runs;
         for (const auto& d : dirs) runs.push_back(read_run(d));
         const bool all = table == "all";
@@ -231,8 +269,9 @@ int main(int argc, char** argv) {
             "relax_steps,capped,wall_seconds,change_peak,change_residual,change_broken_1,change_broken_5,passes\n";
         print_if("runs", fmt::format("| run | reached | peak q (kPa) at | residual q (kPa) | eps_v 5 % / 10 % | broken 1 % / 5 % | "
                                      "shear steps (holding) | wall (s) | against the {} |\n|---|---|---|---|---|---|---|---|---|\n",
-                                     against_first ? "first run" : "run above"));
+                                     against_first ? "first run" : pairs ? "run above, its pair" : "run above"));
         std::vector<mhbs::io::json_object> checks;
+        std::vector<p::halving_result> halvings;
         for (std::size_t k = 0; k < runs.size(); ++k) {
             const auto& r = runs[k];
             // Each run's own numbers over its whole range; the comparison over the range both reached.
@@ -242,7 +281,7 @@ int main(int argc, char** argv) {
             const double b1 = p::broken_share_at(own, 0.01), b5 = p::broken_share_at(own, 0.05);
             std::string against = "-";
             p::halving_result h;
-            if (k > 0) {
+            if (k > 0 && (!pairs || k % 2 == 1)) {
                 const auto& base = runs[against_first ? 0 : k - 1];
                 const double end = std::min(base.rows.history.back().eps_a, r.rows.history.back().eps_a);
                 // "setting": the pair differs in any knob; 1 and 0.5 stand for "this run" and "the next".
@@ -253,6 +292,7 @@ int main(int argc, char** argv) {
                 auto j = h.to_json();
                 j.string("coarser", base.dir).string("finer", r.dir).number("strain_range_end", end);
                 checks.push_back(j);
+                halvings.push_back(h);
             }
             print_if("runs", fmt::format("| {} | {:.2f} %{} | {:.0f} at {:.2f} % | {} | {} / {} % | {} / {} % | {} ({}) | {} | {} |\n",
                        r.label, 100 * r.rows.history.back().eps_a, r.finished ? "" : " (unfinished)", own.peak_q / 1e3,
@@ -267,6 +307,10 @@ int main(int argc, char** argv) {
                                k ? fmt::format("{:.6g}", h.residual_change) : "",
                                k ? fmt::format("{:.6g}", h.broken_change[0]) : "",
                                k ? fmt::format("{:.6g}", h.broken_change[1]) : "", k ? (passes(h) ? "1" : "0") : "");
+        }
+        if (pairs) {
+            if (all) fmt::print("\nThe check over the {} specimens (seed means):\n\n", halvings.size());
+            print_if("seeds", seed_table(p::seed_check(halvings)));
         }
         // What each run cost: before shear (generation, consolidation) and in it.
         if (all) fmt::print("\nCost (timing.csv; a resumed run's pieces summed):\n\n");

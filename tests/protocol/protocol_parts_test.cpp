@@ -1,7 +1,9 @@
 // The parts the biaxial protocol is made of, each on hand-computed values: the initial-yield rule
-// (state A), the boundary contract both side-boundary models satisfy, and the containment check.
+// (state A), the boundary contract both side-boundary models satisfy, the containment check, and the
+// quasi-static check over seeds.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <limits>
 
 #include "mhbs/boundary/concepts.hpp"
@@ -10,6 +12,7 @@
 #include "mhbs/boundary/servo_walls.hpp"
 #include "mhbs/protocol/biaxial_protocol.hpp"
 #include "mhbs/protocol/initial_yield.hpp"
+#include "mhbs/protocol/seed_check.hpp"
 
 static_assert(mhbs::boundary::BiaxialBoundary<mhbs::boundary::flexible_membrane>);
 static_assert(mhbs::boundary::BiaxialBoundary<mhbs::boundary::servo_walls>);
@@ -77,4 +80,59 @@ TEST_CASE("a row whose specimen left its boundary stops the run and names the ro
     m.q = 1e6;
     m.eps_v = std::numeric_limits<double>::infinity();
     CHECK_THROWS_AS(check_contained(m, 2e6), mhbs::simulation_error);
+}
+
+namespace {
+/// A halving whose peaks, residuals (Pa) and broken shares are given.
+mhbs::protocol::halving_result pair_of(double peak, double peak_half, double residual, double residual_half,
+                                       double broken_1, double broken_1_half) {
+    mhbs::protocol::halving_result h;
+    h.peak_fast = peak, h.peak_slow = peak_half;
+    h.residual_fast = residual, h.residual_slow = residual_half;
+    h.broken_fast = {broken_1, NAN};
+    h.broken_slow = {broken_1_half, NAN};
+    return h;
+}
+}  // namespace
+
+TEST_CASE("the check over seeds judges the change of the seed means and gives its standard error",
+          "[protocol][rate]") {
+    using mhbs::protocol::seed_check;
+    // Two specimens whose residuals swap: 1.2 against 1.0 MPa, then 0.8 against 1.0 MPa. Each pair
+    // alone moves by 20 % (fails the 10 % bound); the means are 1.0 and 1.0: change 0. Paired
+    // differences +0.2 and -0.2 MPa: mean 0, sample sd sqrt((0.04 + 0.04) / 1) = 0.2828, standard
+    // error 0.2828 / sqrt(2) = 0.2 MPa, 20 % of the half's mean 1.0 MPa: not resolved (2 x 20 > 10).
+    // Peaks 2.0 / 1.9 and 2.25 / 2.1 MPa: means 2.125 and 2.0, change 0.125 / 2.0 = 6.25 %: fails;
+    // differences 0.1 and 0.15: sd 0.035355, standard error 0.025 MPa = 1.25 % (resolved).
+    // Broken at 1 %: 0.30 / 0.28 and 0.40 / 0.36: means 0.35 / 0.32, change 0.03 (3 points, passes);
+    // differences 0.02 and 0.04: mean 0.03, sd sqrt(2 x 0.01^2) = 0.014142, standard error 0.01.
+    const auto r = seed_check({pair_of(2.0e6, 1.9e6, 1.2e6, 1.0e6, 0.30, 0.28), pair_of(2.25e6, 2.1e6, 0.8e6, 1.0e6, 0.40, 0.36)});
+    CHECK(r.seeds == 2);
+    CHECK(r.residual.mean == Approx(1.0e6));
+    CHECK(r.residual.mean_half == Approx(1.0e6));
+    CHECK(r.residual.change == Approx(0.0).margin(1e-12));
+    CHECK(r.residual.standard_error == Approx(0.2));
+    CHECK(r.residual.per_seed[0] == Approx(0.2));
+    CHECK(r.residual.per_seed[1] == Approx(-0.2));
+    CHECK(r.residual.passes());
+    CHECK_FALSE(r.residual.resolved());
+    CHECK(r.peak.change == Approx(0.0625));
+    CHECK(r.peak.standard_error == Approx(0.0125));
+    CHECK(r.peak.resolved());
+    CHECK(r.broken[0].change == Approx(0.03));
+    CHECK(r.broken[0].standard_error == Approx(0.01));
+    CHECK(r.broken[0].passes());
+    // The peak fails, so the whole check does.
+    CHECK_FALSE(r.peak.passes());
+    CHECK_FALSE(r.passes());
+    // Broken at 5 % not reached by either pair: no value, no verdict against it.
+    CHECK(std::isnan(r.broken[1].change));
+    CHECK(r.broken[1].passes());
+
+    // One pair: the plain halving's changes, no standard error.
+    const auto one = seed_check({pair_of(2.0e6, 1.9e6, 1.2e6, 1.0e6, 0.30, 0.28)});
+    CHECK(one.residual.change == Approx(0.2));
+    CHECK(std::isnan(one.residual.standard_error));
+    CHECK_FALSE(one.residual.resolved());
+    CHECK_THROWS_AS(seed_check({}), mhbs::invalid_parameter);
 }

@@ -59,7 +59,26 @@ printf 'step,eps_a,wall_seconds\n100,0,10\n200,0.01,20\n300,0.02,5\n400,0.03,15\
 "$conv" "$dir/a" "$dir/b" >"$dir/cost.txt" 2>&1 || fail "convergence cost: $(cat "$dir/cost.txt")"
 grep -q "^| a | 10 | 25 | 300 | 12 |" "$dir/cost.txt" || fail "cost: $(cat "$dir/cost.txt")"
 
-# 7: the limits as scripts read them, and refusals.
+# 7: two specimens (--pairs) whose residuals swap: 600 against 500 kPa (+20 %), then 400 against
+# 500 (-20 %); each pair fails alone, the means (500 and 500) do not move. Paired differences +100
+# and -100 kPa: sd 141.4, standard error 100 kPa = 20 % of 500, so the check passes unresolved.
+# Broken at 1 %: 20 -> 24 and 20 -> 22 % of the bonds: means 20 / 23 %, 3 points; differences -4 and
+# -2 points: sd 1.414, standard error 1 point.
+folder p1 1000 600 800 600
+folder p1h 1000 500 760 600
+folder p2 1000 400 800 600
+folder p2h 1000 500 780 600
+"$conv" --pairs --table seeds "$dir/p1" "$dir/p1h" "$dir/p2" "$dir/p2h" >"$dir/seeds.txt" 2>&1 || fail "convergence --pairs: $(cat "$dir/seeds.txt")"
+grep -q "^| residual q (kPa) | 500 | 500 | 0.0 % | 20.0 % | +20.0, -20.0 % | 10 % | passes, unresolved |" "$dir/seeds.txt" ||
+  fail "--pairs residual: $(cat "$dir/seeds.txt")"
+grep -q "^| broken at 1 % (share of the bonds) | 20.0 % | 23.0 % | 3.0 points | 1.0 points | -4.0, -2.0 points | 5 points | passes |" "$dir/seeds.txt" ||
+  fail "--pairs broken share: $(cat "$dir/seeds.txt")"
+"$conv" --pairs "$dir/p1" "$dir/p1h" "$dir/p2" "$dir/p2h" >"$dir/pairs.txt" 2>&1 || fail "convergence --pairs: $(cat "$dir/pairs.txt")"
+grep -q "residual 20.0 %, .*: FAILS" "$dir/pairs.txt" || fail "--pairs does not show each pair failing alone: $(cat "$dir/pairs.txt")"
+"$conv" --pairs "$dir/p1" "$dir/p1h" "$dir/p2" >"$dir/odd.txt" 2>&1
+(($? == 2)) && grep -q "got 3 folders" "$dir/odd.txt" || fail "an odd number of folders under --pairs was not refused: $(cat "$dir/odd.txt")"
+
+# 8: the limits as scripts read them, and refusals.
 [[ $("$conv" --tolerances) == "peak 0.05 residual 0.1 broken_share 0.05" ]] || fail "--tolerances: $("$conv" --tolerances)"
 "$conv" "$dir/a" >"$dir/one.txt" 2>&1
 (($? == 2)) || fail "one folder was not refused with exit code 2"

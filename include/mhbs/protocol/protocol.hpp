@@ -1,5 +1,5 @@
 // Umbrella of the biaxial test protocol: settings, loading drivers, runner, output folder, pictures,
-// rate check.
+// rate check, over one specimen and over seeds.
 #pragma once
 
 #include "mhbs/protocol/biaxial_output.hpp"
@@ -12,4 +12,5 @@
 #include "mhbs/protocol/initial_yield.hpp"
 #include "mhbs/protocol/loading.hpp"
 #include "mhbs/protocol/rate_check.hpp"
+#include "mhbs/protocol/seed_check.hpp"
 #include "mhbs/protocol/specimen_snapshot.hpp"

@@ -14,7 +14,7 @@
 #include <fmt/format.h>
 
 #include "mhbs/io/json_object.hpp"
-#include "mhbs/protocol/biaxial_protocol.hpp"
+#include "mhbs/protocol/biaxial_result.hpp"
 
 namespace mhbs::protocol {
 
