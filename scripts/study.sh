@@ -3,8 +3,10 @@
 # their shear bands, the envelopes and a report. A failed run stops only what needs it; at the end
 # the failed jobs and their logs are listed. Rerun the same command to resume.
 #
-# Usage: scripts/study.sh [--slurm] [--out DIR] [--bin DIR] [--jobs N] [--set KEY=VALUE].. [CONFIG] [-- snakemake options]
-#   CONFIG     workflows/study/config.yaml (default: the small study), tiny.yaml, full.yaml
+# Usage: scripts/study.sh [--plan] [--slurm] [--out DIR] [--bin DIR] [--jobs N] [--set KEY=VALUE].. [CONFIG] [-- snakemake options]
+#   CONFIG     workflows/study/config.yaml (default: the small study), tiny.yaml, full.yaml, source.yaml
+#   --plan     print the plan and exit: runs per part and size, how many are kept (the config's `keep`),
+#              and the CPU hours of the rest (from its `cost`); nothing is run
 #   --slurm    submit the runs with sbatch (Snakemake's generic cluster mode; MHBS_SBATCH_ARGS adds
 #              e.g. "--partition=x --account=y"); default: run here on all cores
 #   --out DIR  results folder (default: the config's `out`)
@@ -14,17 +16,18 @@
 #   --unlock   only remove the lock a hard stop (kill -9, reboot) left in the results folder
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-slurm=0 unlock=0 out="" bin=${MHBS_BIN:-} jobs="" config=$root/workflows/study/config.yaml extra=() sets=()
+slurm=0 unlock=0 plan=0 out="" bin=${MHBS_BIN:-} jobs="" config=$root/workflows/study/config.yaml extra=() sets=()
 while (($#)); do
   case $1 in
     --slurm) slurm=1 ;;
+    --plan) plan=1 ;;
     --out) out=$2; shift ;;
     --bin) bin=$2; shift ;;
     --jobs) jobs=$2; shift ;;
     --set) sets+=("$2"); shift ;;
     --unlock) unlock=1 ;;
     --) shift; extra=("$@"); break ;;
-    -h | --help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h | --help) sed -n '2,16p' "$0"; exit 0 ;;
     *) config=$1 ;;
   esac
   shift
@@ -39,10 +42,16 @@ cd "$root"
 bash scripts/install_dependencies.sh snakemake python3-matplotlib
 if [[ -z $bin ]]; then
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build build -j"$(nproc)" --target biaxial localization envelope mh_properties
+  # The plan needs only mh_properties (the map's equilibrium temperatures).
+  if ((plan)); then targets=(mh_properties); else targets=(biaxial localization envelope mh_properties); fi
+  cmake --build build -j"$(nproc)" --target "${targets[@]}"
   bin=build/examples
 fi
 bin=$(realpath "$bin")
+if ((plan)); then
+  exec python3 workflows/study/scripts/study_plan.py "$config" "$root" "${jobs:-$(nproc)}" "${sets[@]}" bin="$bin" \
+    ${out:+out="$out"}
+fi
 for p in biaxial localization envelope mh_properties; do
   [[ -x $bin/$p ]] || { echo "study: $bin/$p is missing (see --bin)" >&2; exit 2; }
 done

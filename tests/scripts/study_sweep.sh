@@ -11,25 +11,10 @@ slurm=0
 [[ ${1:-} == --slurm ]] && { slurm=1; shift; }
 [[ $# == 2 ]] || { sed -n '2,7p' "$0"; exit 2; }
 bin=$(realpath "$1")
-work=$2
-case $(realpath -m "$work") in / | "$root" | "$HOME") echo "study_sweep: refusing to clear $work" >&2; exit 2 ;; esac
-rm -rf "$work"
-mkdir -p "$work"
-work=$(realpath "$work")
+source "$root/tests/scripts/checks.sh"
+fresh_work_dir study_sweep "$2"
 out=$work/out
 mode=$( ((slurm)) && echo slurm || echo local)
-passed=0 failed=0
-check() {  # check DESCRIPTION COMMAND...
-  local what=$1
-  shift
-  if "$@"; then
-    passed=$((passed + 1))
-    echo "ok:   $what"
-  else
-    failed=$((failed + 1))
-    echo "FAIL: $what"
-  fi
-}
 
 bash "$root/scripts/install_dependencies.sh" snakemake python3-matplotlib || exit 1
 cluster=$work/slurm

@@ -1,5 +1,6 @@
 # The study workflow (workflows/study/, docs/study.md): its tiny sweep through Snakemake on this
-# machine, one job failing on purpose. The same sweep through a single-node Slurm is run by CI:
+# machine, one job failing on purpose, and its report from the tracked kept results alone. The same
+# sweep through a single-node Slurm is run by CI:
 #   bash tests/scripts/study_sweep.sh --slurm <build>/examples <work dir>
 # No .cpp files here: tests/CMakeLists.txt makes a test executable of every folder that has some.
 if(TARGET biaxial AND TARGET localization AND TARGET envelope AND TARGET mh_properties)
@@ -8,4 +9,11 @@ if(TARGET biaxial AND TARGET localization AND TARGET envelope AND TARGET mh_prop
             ${CMAKE_CURRENT_BINARY_DIR}/tiny_sweep_local)
   # Snakemake runs two biaxial jobs at a time.
   set_tests_properties(study.tiny_sweep_local PROPERTIES LABELS study PROCESSORS 2 TIMEOUT 900)
+endif()
+if(TARGET mh_properties)
+  # A fresh results folder regenerates the report from the tracked kept results alone (no run).
+  add_test(NAME study.report_from_kept_results
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/study_from_kept.sh $<TARGET_FILE_DIR:mh_properties>
+            ${CMAKE_CURRENT_BINARY_DIR}/from_kept)
+  set_tests_properties(study.report_from_kept_results PROPERTIES LABELS study TIMEOUT 300)
 endif()

@@ -7,6 +7,7 @@ Snakefile is parsed again inside every cluster job.
 import functools
 import itertools
 import json
+import math
 import os
 import re
 import subprocess
@@ -62,7 +63,10 @@ class Plan:
         self.band_state = str(config.get("band_state", "E"))
         self.band_states = str(config.get("band_states", "CDE"))
         self.resources = config.get("resources", {})
-        self.variants = self._variants()
+        # Tracked small results (keep_results.py): a job found there is restored, not run again.
+        self.keep = self.path(config["keep"]) if config.get("keep") else ""
+        self.variants = []  # every variant a part uses, in order of first use
+        self._variant_by_name = {}
         self.runs = {}  # id -> run
         self.envelopes = {}  # id -> envelope
         self._build()
@@ -71,23 +75,48 @@ class Plan:
         p = os.path.expanduser(str(p))
         return p if os.path.isabs(p) else os.path.normpath(os.path.join(self.root, p))
 
-    # A variant is one choice of size, seed, rate and policy; every condition is run in each.
-    def _variants(self):
+    # A variant is one choice of size, seed, loading and policy; every condition of a part is run
+    # in each variant of that part. A part (envelopes, map, bands) may name its own sizes and seeds;
+    # the loading is a named option set of `loadings`, or else each of `strain_rates`.
+    def _loadings(self):
         c = self.config
-        sizes = c.get("sizes", [1500])
-        seeds = c.get("seeds", [1])
-        rates = c.get("strain_rates", [0.0625])
-        policies = c.get("policies") or {"default": {}}
-        out = []
-        for n, seed, rate, (pname, popts) in itertools.product(sizes, seeds, rates, policies.items()):
-            name = f"n{int(n)}-seed{int(seed)}-rate{fmt(rate)}-{pname}"
-            options = {"particles": str(int(n)), "seed": str(int(seed)), "strain-rate": fmt(rate),
-                       "max-strain": fmt(c.get("max_strain", 0.15))}
-            for k, v in (popts or {}).items():
-                options[str(k)] = str(v)
-            out.append({"name": name, "particles": int(n), "seed": int(seed), "strain_rate": num(rate),
-                        "policy": pname, "options": options})
-        return out
+        if c.get("loadings"):
+            return [(str(name), {str(k): str(v) for k, v in (opts or {}).items()}) for name, opts in c["loadings"].items()]
+        return [(f"rate{fmt(r)}", {"strain-rate": fmt(r)}) for r in c.get("strain_rates", [0.0625])]
+
+    def _variant(self, n, seed, lname, lopts, pname, popts, map_only=False):
+        name = f"n{int(n)}-seed{int(seed)}-{lname}-{pname}"
+        v = self._variant_by_name.get(name)
+        if v is None:
+            options = {"particles": str(int(n)), "seed": str(int(seed)), **lopts,
+                       "max-strain": fmt(self.config.get("max_strain", 0.15))}
+            for k, x in (popts or {}).items():
+                options[str(k)] = str(x)
+            v = {"name": name, "particles": int(n), "seed": int(seed), "loading": lname, "policy": pname,
+                 "options": options, "map_only": map_only}
+            if "strain-rate" in lopts:
+                v["strain_rate"] = num(lopts["strain-rate"])
+            self._variant_by_name[name] = v
+            self.variants.append(v)
+        elif not map_only:
+            v["map_only"] = False
+        return v
+
+    def _part_variants(self, part, policies=None, map_only=False):
+        c = self.config
+        sizes = part.get("sizes", c.get("sizes", [1500]))
+        seeds = part.get("seeds", c.get("seeds", [1]))
+        policies = policies if policies is not None else (c.get("policies") or {"default": {}})
+        return [self._variant(n, seed, lname, lopts, pname, popts, map_only)
+                for n, seed, (lname, lopts), (pname, popts)
+                in itertools.product(sizes, seeds, self._loadings(), policies.items())]
+
+    @staticmethod
+    def _parts(value):
+        """A part of the config: one dict, a list of dicts, or nothing."""
+        if not value:
+            return []
+        return list(value) if isinstance(value, list) else [value]
 
     def _run(self, variant, T, w, s3, role, why=""):
         cond = f"T{fmt(T)}K-w{mpa(w)}MPa"
@@ -99,6 +128,8 @@ class Plan:
                 args += [f"--{k}", v]
             args += ["--temperature", fmt(T), "--water-pressure", fmt(w), "--confining", fmt(s3)]
             r = {"id": rid, "variant": variant["name"], "condition": cond, "T": num(T), "w": num(w),
+                 "particles": variant["particles"], "seed": variant["seed"],
+                 "max_strain": variant["options"]["max-strain"],
                  "s3": num(s3), "roles": set(), "why": why, "args": args,
                  "dir": os.path.join(self.out, "runs", rid)}
             self.runs[rid] = r
@@ -109,41 +140,47 @@ class Plan:
 
     def _build(self):
         c = self.config
-        env = c.get("envelopes") or {}
-        confining = [num(s) for s in env.get("confining", [])]
-        mp = c.get("map") or {}
-        # Map points beyond the equilibrium line, again under other policies (e.g. the signed phase
-        # policy, under which no hydrate bonds there): only there do the phase policies differ.
-        beyond = []
-        for v in list(self.variants):
-            for pname, popts in (mp.get("beyond_equilibrium_policies") or {}).items():
-                extra = dict(v, name=re.sub(r"-[^-]+$", f"-{pname}", v["name"]), policy=pname, map_only=True,
-                             options={**{k: x for k, x in v["options"].items()
-                                         if k in ("particles", "seed", "strain-rate", "max-strain")},
-                                      **{str(k): str(x) for k, x in (popts or {}).items()}})
-                beyond.append(extra)
-        for v in beyond:
-            for T in mp.get("temperatures", []):
-                for w in mp.get("water_pressures", []):
-                    if num(T) > equilibrium_temperature(self.bin, num(w)):
-                        self._run(v, T, w, mp.get("confining", 1e6), "map")
-        self.variants += beyond
-        for v in self.variants:
-            if v.get("map_only"):
-                continue
-            for T, w in env.get("conditions", []):
-                runs = [self._run(v, T, w, s3, "envelope") for s3 in confining]
-                eid = f"{v['name']}/T{fmt(T)}K-w{mpa(w)}MPa"
-                self.envelopes[eid] = {"id": eid, "variant": v["name"], "T": num(T), "w": num(w),
-                                       "confining": confining, "runs": [r["id"] for r in runs],
-                                       "dir": os.path.join(self.out, "runs", eid), "options": v["options"]}
-            if mp:
-                for T in mp.get("temperatures", []):
-                    for w in mp.get("water_pressures", []):
-                        self._run(v, T, w, mp.get("confining", 1e6), "map")
-            for extra in c.get("runs") or []:
+        for env in self._parts(c.get("envelopes")):
+            confining = [num(x) for x in env.get("confining", [])]
+            for v in self._part_variants(env):
+                for T, w in env.get("conditions", []):
+                    runs = [self._run(v, T, w, s3, "envelope") for s3 in confining]
+                    eid = f"{v['name']}/T{fmt(T)}K-w{mpa(w)}MPa"
+                    self.envelopes[eid] = {"id": eid, "variant": v["name"], "T": num(T), "w": num(w),
+                                           "confining": confining, "runs": [r["id"] for r in runs],
+                                           "dir": os.path.join(self.out, "runs", eid), "options": v["options"]}
+        for mp in self._parts(c.get("map")):
+            s3 = mp.get("confining", 1e6)
+            points = mp.get("points") or [(T, w) for T in mp.get("temperatures", []) for w in mp.get("water_pressures", [])]
+            for v in self._part_variants(mp):
+                for T, w in points:
+                    self._run(v, T, w, s3, "map")
+            # Map points beyond the equilibrium line, again under other policies (e.g. the signed phase
+            # policy, under which no hydrate bonds there): only there do the phase policies differ.
+            beyond = mp.get("beyond_equilibrium_policies") or {}
+            if beyond:
+                for v in self._part_variants(mp, policies=beyond, map_only=True):
+                    for T, w in points:
+                        if num(T) > equilibrium_temperature(self.bin, num(w)):
+                            self._run(v, T, w, s3, "map")
+        # The band cases: the runs whose shear bands the report shows in full (C, D, E).
+        for bp in self._parts(c.get("bands")):
+            for v in self._part_variants(bp):
+                for T, w in bp.get("conditions", []):
+                    self._run(v, T, w, bp.get("confining", 1e6), "band")
+        for extra in c.get("runs") or []:
+            for v in self._part_variants(extra):
                 self._run(v, extra["temperature"], extra["water_pressure"], extra.get("confining", 1e6), "extra",
                           str(extra.get("why", "")))
+
+    def kept_dir(self, job_dir):
+        """Where a job folder under `out` keeps its small results: the same path under `keep`."""
+        return os.path.join(self.keep, os.path.relpath(job_dir, self.out))
+
+    def first_part(self, key):
+        """The first of a part's entries (its confining pressure, its grid), {} when it has none."""
+        parts = self._parts(self.config.get(key))
+        return parts[0] if parts else {}
 
     # Files of each job.
     def summary(self, rid):
@@ -168,6 +205,70 @@ class Plan:
             yield "localization", rid, [("biaxial", rid)]
         for eid, e in self.envelopes.items():
             yield "envelope", eid, [("biaxial", r) for r in e["runs"]]
+
+    # The dry run: what the study holds, what is kept, and what the rest costs.
+    def is_kept(self, rid):
+        """The run's small results are in `keep` with the options it would run with."""
+        if not self.keep:
+            return False
+        marker = os.path.join(self.kept_dir(self.runs[rid]["dir"]), "options.txt")
+        try:
+            with open(marker) as f:
+                return f.read() == "\n".join(self.runs[rid]["args"]) + "\n"
+        except OSError:
+            return False
+
+    def cpu_seconds(self, rid):
+        """CPU seconds of one run from the config's `cost` (measured per disc and shear step, and shear
+        steps to 10 % by size, log-log between the sizes given, linear in max_strain); None without it."""
+        cost = self.config.get("cost")
+        if not cost:
+            return None
+        n = self.runs[rid]["particles"]
+        table = sorted((float(k), float(v)) for k, v in cost["shear_steps_to_10_percent"].items())
+        if n <= table[0][0]:
+            steps = table[0][1]
+        elif n >= table[-1][0]:
+            steps = table[-1][1]
+        else:
+            (n0, s0), (n1, s1) = next((a, b) for a, b in zip(table, table[1:]) if a[0] <= n <= b[0])
+            w = math.log(n / n0) / math.log(n1 / n0)
+            steps = math.exp((1 - w) * math.log(s0) + w * math.log(s1))
+        steps *= num(self.runs[rid]["max_strain"]) / 0.10
+        return n * (steps * num(cost["seconds_per_disc_step"]) + num(cost.get("seconds_per_disc_before_shear", 0)))
+
+    def describe(self, cores=2):
+        """The plan as text: runs per part and size, kept or to run, and the CPU hours of the rest."""
+        lines = [f"study '{self.name}': {len(self.runs)} biaxial runs, {len(self.envelopes)} envelopes; results in "
+                 f"{self.out}" + (f", kept results in {self.keep}" if self.keep else "")]
+        groups = {}
+        for rid, r in self.runs.items():
+            key = ("+".join(sorted(r["roles"])), r["particles"], r["variant"].split("-", 2)[2])
+            g = groups.setdefault(key, {"runs": 0, "kept": 0, "seconds": 0.0, "seeds": set()})
+            g["runs"] += 1
+            g["seeds"].add(r["seed"])
+            if self.is_kept(rid):
+                g["kept"] += 1
+            else:
+                c = self.cpu_seconds(rid)
+                g["seconds"] = None if c is None or g["seconds"] is None else g["seconds"] + c
+        lines.append(f"{'part':<16} {'discs':>6} {'seeds':<8} {'runs':>5} {'kept':>5} {'CPU h to run':>13}  loading-policy")
+        total, known = 0.0, True
+        for (roles, n, rest), g in sorted(groups.items(), key=lambda kv: (kv[0][1], kv[0][0])):
+            hours = "-" if g["seconds"] is None else f"{g['seconds'] / 3600:.1f}"
+            if g["seconds"] is None:
+                known = False
+            else:
+                total += g["seconds"]
+            seeds = ",".join(str(x) for x in sorted(g["seeds"]))
+            lines.append(f"{roles:<16} {n:>6} {seeds:<8} {g['runs']:>5} {g['kept']:>5} {hours:>13}  {rest}")
+        to_run = sum(g["runs"] - g["kept"] for g in groups.values())
+        if known:
+            lines.append(f"to run: {to_run} runs, {total / 3600:.1f} CPU hours, about {total / 3600 / cores:.1f} h on "
+                         f"{cores} cores (runs side by side; the estimate comes from the config's `cost`)")
+        else:
+            lines.append(f"to run: {to_run} runs; no CPU-hour estimate (the config has no `cost`)")
+        return "\n".join(lines)
 
     def figures_dir(self):
         base, _ = os.path.splitext(self.report)
@@ -199,3 +300,27 @@ def version(root):
     except (OSError, subprocess.CalledProcessError):
         commit = "not a git tree"
     return f"mhbs {v}, {commit}"
+
+
+def main(argv):
+    """study_plan.py CONFIG [ROOT] [CORES]: print the plan (scripts/study.sh --plan)."""
+    import yaml
+
+    if len(argv) < 2:
+        print(main.__doc__)
+        return 2
+    with open(argv[1]) as f:
+        config = yaml.safe_load(f)
+    for extra in argv[4:]:  # KEY=VALUE overrides, as --config gives them
+        k, _, v = extra.partition("=")
+        config[k] = v
+    root = argv[2] if len(argv) > 2 and argv[2] else default_root(os.path.dirname(os.path.abspath(__file__)) + "/..")
+    cores = int(argv[3]) if len(argv) > 3 else os.cpu_count() or 1
+    print(Plan(config, root).describe(cores))
+    return 0
+
+
+if __name__ == "__main__":
+    import sys
+
+    sys.exit(main(sys.argv))

@@ -348,7 +348,7 @@ class Writer:
     def band_strain(self):
         plan, res = self.plan, self.res
         self.p(f"### Shear band thickness and inclination against strain (states {', '.join(plan.band_states)})", "")
-        s3_map = (plan.config.get("map") or {}).get("confining")
+        s3_map = plan.first_part("map").get("confining")
         rids = [r for r in plan.runs if r in res.bands and (s3_map is None or plan.runs[r]["s3"] == float(s3_map))]
         if not rids:
             self.p("No analysed run.", "")
@@ -394,7 +394,7 @@ class Writer:
 
     def band_map(self):
         plan, res = self.plan, self.res
-        mp = plan.config.get("map") or {}
+        mp = plan.first_part("map")
         self.p("### Band-type map in the (T, sigma_w) plane", "")
         runs = [r for r in plan.runs.values() if "map" in r["roles"]]
         if not runs:
@@ -519,7 +519,7 @@ class Writer:
         for e in plan.envelopes.values():
             self.p(f"- envelope at {e['T']:g} K, {e['w'] / 1e6:g} MPa: sigma_3' = "
                    + ", ".join(f"{s / 1e3:g}" for s in e["confining"]) + " kPa")
-        mp = plan.config.get("map") or {}
+        mp = plan.first_part("map")
         if mp:
             self.p(f"- band-type map at sigma_3' = {float(mp.get('confining', 1e6)) / 1e3:g} kPa: T = "
                    + ", ".join(f"{float(t):g}" for t in mp.get("temperatures", [])) + " K x sigma_w = "

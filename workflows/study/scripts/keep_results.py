@@ -1,0 +1,92 @@
+"""The study's kept results: the small files of each finished job, tracked in the repository.
+
+    keep_results.py store   JOB_DIR KEEP_DIR OPTIONS...   copy what the report and a reader need
+    keep_results.py restore JOB_DIR KEEP_DIR OPTIONS...   exit 0 and fill JOB_DIR from KEEP_DIR when
+                                                          KEEP_DIR holds this job with these options;
+                                                          exit 1 (JOB_DIR untouched) when it does not
+
+JOB_DIR is a biaxial run's folder, its localization/ folder or an envelope's folder; OPTIONS are the
+job's own options (the biaxial arguments of the study plan, without --out and --threads, which do not
+change a result), stored as options.txt, so a kept job stands for a rerun only with the same physics.
+The history is thinned (every row up to 1 % of axial strain, where the peak and the cascade are; every
+fifth after): frames, VTK and checkpoints stay out. Standard library only (runs inside cluster jobs).
+"""
+import csv
+import os
+import shutil
+import sys
+
+# What each kind of job leaves that is small and read later (the report, a reader, a resume).
+# (increments.csv, the equilibrium driver's holds, stays out: 170 kB at 24,000 discs, read by no report.)
+KEPT = ("summary.json", "command.txt", "timing.csv", "bands.json", "envelope.json")
+HISTORY = "history.csv"
+DENSE_UNTIL = 0.01  # axial strain up to which every history row is kept
+EVERY = 5           # then every EVERY-th row, and the last
+
+
+def thin_history(src, dst):
+    with open(src, newline="") as f:
+        rows = list(csv.reader(f))
+    if not rows:
+        shutil.copyfile(src, dst)
+        return
+    head, body = rows[0], rows[1:]
+    col = head.index("eps_a") if "eps_a" in head else None
+    kept, sparse = [], 0
+    for k, row in enumerate(body):
+        dense = col is None or float(row[col]) <= DENSE_UNTIL
+        if dense or sparse % EVERY == 0 or k == len(body) - 1:
+            kept.append(row)
+        if not dense:
+            sparse += 1
+    tmp = dst + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        csv.writer(f, lineterminator="\n").writerows([head] + kept)
+    os.replace(tmp, dst)
+
+
+def options_text(options):
+    return "\n".join(options) + "\n"
+
+
+def store(job, keep, options):
+    os.makedirs(keep, exist_ok=True)
+    for name in KEPT:
+        src = os.path.join(job, name)
+        if os.path.exists(src):
+            shutil.copyfile(src, os.path.join(keep, name + ".tmp"))
+            os.replace(os.path.join(keep, name + ".tmp"), os.path.join(keep, name))
+    if os.path.exists(os.path.join(job, HISTORY)):
+        thin_history(os.path.join(job, HISTORY), os.path.join(keep, HISTORY))
+    # Written last: a folder without it is an interrupted store and is not restored from.
+    with open(os.path.join(keep, "options.txt"), "w") as f:
+        f.write(options_text(options))
+    return 0
+
+
+def restore(job, keep, options):
+    marker = os.path.join(keep, "options.txt")
+    if not os.path.exists(marker):
+        return 1
+    with open(marker) as f:
+        if f.read() != options_text(options):
+            print(f"keep_results: {keep} holds this job with other options; running it again", file=sys.stderr)
+            return 1
+    os.makedirs(job, exist_ok=True)
+    for name in os.listdir(keep):
+        if name != "options.txt" and os.path.isfile(os.path.join(keep, name)):
+            shutil.copyfile(os.path.join(keep, name), os.path.join(job, name))
+    print(f"keep_results: {job} restored from {keep} (not run again)")
+    return 0
+
+
+def main(argv):
+    if len(argv) < 4 or argv[1] not in ("store", "restore"):
+        print(__doc__, file=sys.stderr)
+        return 2
+    what, job, keep, options = argv[1], argv[2], argv[3], argv[4:]
+    return (store if what == "store" else restore)(job, keep, options)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
