@@ -1,6 +1,7 @@
 """The study's kept results: the small files of each finished job, tracked in the repository.
 
-    keep_results.py store   JOB_DIR KEEP_DIR OPTIONS...   copy what the report and a reader need
+    keep_results.py store   JOB_DIR KEEP_DIR [--pictures] OPTIONS...
+                                                          copy what the report and a reader need
     keep_results.py restore JOB_DIR KEEP_DIR OPTIONS...   exit 0 and fill JOB_DIR from KEEP_DIR when
                                                           KEEP_DIR holds this job with these options;
                                                           exit 1 (JOB_DIR untouched) when it does not
@@ -9,7 +10,10 @@ JOB_DIR is a biaxial run's folder, its localization/ folder or an envelope's fol
 job's own options (the biaxial arguments of the study plan, without --out and --threads, which do not
 change a result), stored as options.txt, so a kept job stands for a rerun only with the same physics.
 The history is thinned (every row up to 1 % of axial strain, where the peak and the cascade are; every
-fifth after): frames, VTK and checkpoints stay out. Standard library only (runs inside cluster jobs).
+fifth after): frames, VTK and checkpoints stay out. With --pictures (the band cases' analyses) the
+mosaic and bond-breakage pictures at C, D and E are kept too, 400 pixels wide in 256 colours, where
+Pillow is installed (a picture of 24,000 discs is about 0.8 MB as written). Otherwise standard
+library only (runs inside cluster jobs).
 """
 import csv
 import os
@@ -22,6 +26,8 @@ KEPT = ("summary.json", "command.txt", "timing.csv", "bands.json", "envelope.jso
 HISTORY = "history.csv"
 DENSE_UNTIL = 0.01  # axial strain up to which every history row is kept
 EVERY = 5           # then every EVERY-th row, and the last
+PICTURES = [f"{s}_since_O_{k}.png" for s in "CDE" for k in ("mosaic", "bond_breakage")]
+PICTURE_WIDTH = 400
 
 
 def thin_history(src, dst):
@@ -45,12 +51,32 @@ def thin_history(src, dst):
     os.replace(tmp, dst)
 
 
+def keep_pictures(job, keep):
+    try:
+        from PIL import Image
+    except ImportError:
+        print("keep_results: Pillow is not installed; the pictures are not kept", file=sys.stderr)
+        return
+    for name in PICTURES:
+        src = os.path.join(job, name)
+        if not os.path.exists(src):
+            continue
+        with Image.open(src) as im:
+            w = min(PICTURE_WIDTH, im.size[0])
+            small = im.convert("RGB").resize((w, round(im.size[1] * w / im.size[0])), Image.LANCZOS)
+            tmp = os.path.join(keep, name + ".tmp")
+            small.quantize(colors=256).save(tmp, format="PNG", optimize=True)
+            os.replace(tmp, os.path.join(keep, name))
+
+
 def options_text(options):
     return "\n".join(options) + "\n"
 
 
-def store(job, keep, options):
+def store(job, keep, options, pictures=False):
     os.makedirs(keep, exist_ok=True)
+    if pictures:
+        keep_pictures(job, keep)
     for name in KEPT:
         src = os.path.join(job, name)
         if os.path.exists(src):
@@ -85,7 +111,10 @@ def main(argv):
         print(__doc__, file=sys.stderr)
         return 2
     what, job, keep, options = argv[1], argv[2], argv[3], argv[4:]
-    return (store if what == "store" else restore)(job, keep, options)
+    pictures = bool(options) and options[0] == "--pictures"
+    if pictures:
+        options = options[1:]
+    return store(job, keep, options, pictures) if what == "store" else restore(job, keep, options)
 
 
 if __name__ == "__main__":
