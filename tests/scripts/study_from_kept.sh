@@ -32,20 +32,20 @@ echo "study from kept results: exit code $rc; output in $work/study.log"
 count() { find "$out/runs" -name "$1" 2>/dev/null | wc -l; }
 ran=$(grep -rl "was run" "$out/logs" 2>/dev/null)
 bad=$out/logs/biaxial/n250-seed1-rate0.0625-calibrated/T400K-w10MPa/sigma3_1000kPa.log
-check "every kept run was restored ($(count summary.json) of 6 summaries)" test "$(count summary.json)" -eq 6
-check "and its shear bands ($(count bands.json) of 6)" test "$(count bands.json)" -eq 6
-check "and both envelopes ($(count envelope.json) of 2)" test "$(count envelope.json)" -eq 2
+check "every kept run was restored ($(count summary.json) of 8 summaries)" test "$(count summary.json)" -eq 8
+check "and its shear bands ($(count bands.json) of 8)" test "$(count bands.json)" -eq 8
+check "and the three envelopes ($(count envelope.json) of 3)" test "$(count envelope.json)" -eq 3
 check "no program ran but the never-kept failing job's (ran: ${ran:-none})" test "$ran" == "$bad"
 check "the kept folder is unchanged" diff -r "$kept" "$work/kept"
 # The report's envelope row carries the kept fit: c and phi of 274 K / 10 MPa, as the report rounds them.
 row=$(python3 - "$kept/runs/n250-seed1-rate0.0625-calibrated/T274K-w10MPa/envelope.json" <<'EOF'
 import json, sys
 e = json.load(open(sys.argv[1]))
-print(f"| 274 K, 10 MPa | 500, 1000 | {e['cohesion_peak'] / 1e3:.1f} | {e['phi_peak_deg']:.1f} |")
+print(f"| 274 K, 10 MPa (n250-seed1-rate0.0625-calibrated) | 500, 1000 | {e['cohesion_peak'] / 1e3:.1f} | {e['phi_peak_deg']:.1f} |")
 EOF
 )
 check "the report's envelope row is the kept fit ($row)" grep -qF "$row" "$out/report.md"
-check "the report has its four figures" test "$(ls "$out"/report/*.png 2>/dev/null | wc -l)" -eq 4
+check "the report has its seven figures, the band case's pictures among them" test "$(ls "$out"/report/*.png 2>/dev/null | wc -l)" -eq 7
 check "the report lists the one failed job" grep -qF "T400K-w10MPa/sigma3_1000kPa.log" "$out/report.md"
 echo "study from kept results: $passed passed, $failed failed"
 ((failed == 0))

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The study workflow's tiny sweep (workflows/study/tiny.yaml) end to end: seven biaxial jobs, one
-# refused on purpose (T = 400 K), their shear bands, two envelopes and the report. Checks that the
+# The study workflow's tiny sweep (workflows/study/tiny.yaml) end to end: nine biaxial jobs, one
+# refused on purpose (T = 400 K), their shear bands, three envelopes (one on a second seed) and the
+# report. Checks that the
 # failure is reported with its log while every other job finishes. With --slurm the jobs go through a
 # single-node Slurm started for the test (scripts/slurm/) and stopped at the end, also on failure.
 #
@@ -39,15 +40,17 @@ bad=n250-seed1-rate0.0625-calibrated/T400K-w10MPa/sigma3_1000kPa
 bad_log=$out/logs/biaxial/$bad.log
 count() { find "$out/runs" -name "$1" 2>/dev/null | wc -l; }
 check "snakemake reports the failure (exit code $rc)" test "$rc" -ne 0
-check "at least four biaxial runs finished ($(count summary.json) of 6)" test "$(count summary.json)" -eq 6
-check "every finished run was analysed ($(count bands.json) bands.json)" test "$(count bands.json)" -eq 6
-check "both envelopes were fitted ($(count envelope.json))" test "$(count envelope.json)" -eq 2
+check "every valid biaxial run finished ($(count summary.json) of 8)" test "$(count summary.json)" -eq 8
+check "every finished run was analysed ($(count bands.json) bands.json)" test "$(count bands.json)" -eq 8
+check "the three envelopes were fitted ($(count envelope.json))" test "$(count envelope.json)" -eq 3
 check "exactly the deliberate job failed (failed.txt: $(wc -l <"$out/failed.txt" 2>/dev/null) line)" \
   test "$(cat "$out/failed.txt" 2>/dev/null)" == "$(printf 'biaxial\t%s\t%s' "$bad" "$bad_log")"
 check "its log names the refused value" grep -q "invalid temperature T: 400" "$bad_log"
 # The report gives paths inside the repository relative to it.
 check "the report lists the failed job with its log" grep -qF "logs/biaxial/$bad.log\` | biaxial: invalid temperature" "$out/report.md"
-check "the report has its four figures" test "$(ls "$out"/report/*.png 2>/dev/null | wc -l)" -eq 4
+check "the report has its seven figures" test "$(ls "$out"/report/*.png 2>/dev/null | wc -l)" -eq 7
+check "the report shows the seed scatter of 274 K / 10 MPa" grep -q "^| 274 K, 10 MPa[^|]* | 1, 2 |" "$out/report.md"
+check "the report shows the band case" grep -q "^### The band cases (250 discs)" "$out/report.md"
 check "the report is marked incomplete" test ! -e "$out/report.complete"
 check "study.sh names the failed job and its log" grep -qF "$bad_log" "$work/study.log"
 

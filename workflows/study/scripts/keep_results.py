@@ -9,8 +9,8 @@
 JOB_DIR is a biaxial run's folder, its localization/ folder or an envelope's folder; OPTIONS are the
 job's own options (the biaxial arguments of the study plan, without --out and --threads, which do not
 change a result), stored as options.txt, so a kept job stands for a rerun only with the same physics.
-The history is thinned (every row up to 1 % of axial strain, where the peak and the cascade are; every
-fifth after): frames, VTK and checkpoints stay out. With --pictures (the band cases' analyses) the
+The history and timing.csv are thinned (every row up to 1 % of axial strain, where the peak and the
+cascade are; every fifth after; for the timing also the rows where a resumed run's clock restarts): frames, VTK and checkpoints stay out. With --pictures (the band cases' analyses) the
 mosaic and bond-breakage pictures at C, D and E are kept too, 400 pixels wide in 256 colours, where
 Pillow is installed (a picture of 24,000 discs is about 0.8 MB as written). Otherwise standard
 library only (runs inside cluster jobs).
@@ -22,15 +22,17 @@ import sys
 
 # What each kind of job leaves that is small and read later (the report, a reader, a resume).
 # (increments.csv, the equilibrium driver's holds, stays out: 170 kB at 24,000 discs, read by no report.)
-KEPT = ("summary.json", "command.txt", "timing.csv", "bands.json", "envelope.json")
-HISTORY = "history.csv"
+KEPT = ("summary.json", "command.txt", "bands.json", "envelope.json")
+THINNED = ("history.csv", "timing.csv")
 DENSE_UNTIL = 0.01  # axial strain up to which every history row is kept
 EVERY = 5           # then every EVERY-th row, and the last
 PICTURES = [f"{s}_since_O_{k}.png" for s in "CDE" for k in ("mosaic", "bond_breakage")]
 PICTURE_WIDTH = 400
 
 
-def thin_history(src, dst):
+def thin_rows(src, dst):
+    """Every row up to DENSE_UNTIL of axial strain, every EVERY-th after, the last, and (timing.csv)
+    both rows around a drop of the wall clock, where a resumed run's pieces meet."""
     with open(src, newline="") as f:
         rows = list(csv.reader(f))
     if not rows:
@@ -38,16 +40,19 @@ def thin_history(src, dst):
         return
     head, body = rows[0], rows[1:]
     col = head.index("eps_a") if "eps_a" in head else None
-    kept, sparse = [], 0
+    wall = head.index("wall_seconds") if "wall_seconds" in head else None
+    keep, sparse = set(), 0
     for k, row in enumerate(body):
         dense = col is None or float(row[col]) <= DENSE_UNTIL
         if dense or sparse % EVERY == 0 or k == len(body) - 1:
-            kept.append(row)
+            keep.add(k)
         if not dense:
             sparse += 1
+        if wall is not None and k > 0 and float(row[wall]) < float(body[k - 1][wall]):
+            keep.update((k - 1, k))
     tmp = dst + ".tmp"
     with open(tmp, "w", newline="") as f:
-        csv.writer(f, lineterminator="\n").writerows([head] + kept)
+        csv.writer(f, lineterminator="\n").writerows([head] + [body[k] for k in sorted(keep)])
     os.replace(tmp, dst)
 
 
@@ -82,8 +87,9 @@ def store(job, keep, options, pictures=False):
         if os.path.exists(src):
             shutil.copyfile(src, os.path.join(keep, name + ".tmp"))
             os.replace(os.path.join(keep, name + ".tmp"), os.path.join(keep, name))
-    if os.path.exists(os.path.join(job, HISTORY)):
-        thin_history(os.path.join(job, HISTORY), os.path.join(keep, HISTORY))
+    for name in THINNED:
+        if os.path.exists(os.path.join(job, name)):
+            thin_rows(os.path.join(job, name), os.path.join(keep, name))
     # Written last: a folder without it is an interrupted store and is not restored from.
     with open(os.path.join(keep, "options.txt"), "w") as f:
         f.write(options_text(options))

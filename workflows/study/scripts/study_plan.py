@@ -252,7 +252,7 @@ class Plan:
             else:
                 c = self.cpu_seconds(rid)
                 g["seconds"] = None if c is None or g["seconds"] is None else g["seconds"] + c
-        lines.append(f"{'part':<16} {'discs':>6} {'seeds':<8} {'runs':>5} {'kept':>5} {'CPU h to run':>13}  loading-policy")
+        lines.append(f"{'part':<18} {'discs':>6} {'seeds':<8} {'runs':>5} {'kept':>5} {'CPU h to run':>13}  loading-policy")
         total, known = 0.0, True
         for (roles, n, rest), g in sorted(groups.items(), key=lambda kv: (kv[0][1], kv[0][0])):
             hours = "-" if g["seconds"] is None else f"{g['seconds'] / 3600:.1f}"
@@ -261,7 +261,7 @@ class Plan:
             else:
                 total += g["seconds"]
             seeds = ",".join(str(x) for x in sorted(g["seeds"]))
-            lines.append(f"{roles:<16} {n:>6} {seeds:<8} {g['runs']:>5} {g['kept']:>5} {hours:>13}  {rest}")
+            lines.append(f"{roles:<18} {n:>6} {seeds:<8} {g['runs']:>5} {g['kept']:>5} {hours:>13}  {rest}")
         to_run = sum(g["runs"] - g["kept"] for g in groups.values())
         if known:
             lines.append(f"to run: {to_run} runs, {total / 3600:.1f} CPU hours, about {total / 3600 / cores:.1f} h on "

@@ -36,6 +36,25 @@ def _tail(path, n=3):
     return why[:n] if why else lines[-n:]
 
 
+def read_history(path):
+    """eps_a, q, eps_v and bonds_intact columns of a history.csv (lists), {} when unreadable."""
+    try:
+        with open(path) as f:
+            rows = list(csv.DictReader(f))
+        return {k: [float(r[k]) for r in rows] for k in ("eps_a", "q", "eps_v", "bonds_intact")}
+    except (OSError, KeyError, ValueError):
+        return {}
+
+
+def _scatter(values, digits=1):
+    """'mean (a, b, ...)' of the seeds' values, '-' when none."""
+    vals = [v for v in values if v is not None and math.isfinite(v)]
+    if not vals:
+        return "-"
+    mean = sum(vals) / len(vals)
+    return f"{mean:.{digits}f}" + (f" ({', '.join(f'{v:.{digits}f}' for v in vals)})" if len(vals) > 1 else "")
+
+
 def health(history, confining):
     """Why a run that exited normally cannot be trusted, or None. Seen at 500 discs and 2 MPa: the
     specimen escaped through a membrane late in the test and the program still exited 0."""
@@ -178,6 +197,11 @@ class Writer:
     def vlabel(self, v):
         return f" ({v})" if self.multi else ""
 
+    @staticmethod
+    def unseeded(variant):
+        """A variant's name without its seed: the runs of one setting on different specimens."""
+        return re.sub(r"-seed\d+-", "-", variant)
+
     # Sections.
     def header(self):
         plan = self.plan
@@ -256,24 +280,29 @@ class Writer:
             return
         fig, ax = self.plt.subplots(2, 2, figsize=(10, 7.5))
         drawn = [False, False]
-        for vi, v in enumerate(plan.variants):
-            es = [e for e in plan.envelopes.values() if e["variant"] == v["name"] and e["id"] in res.envelope]
-            for row, (key, other, xs) in enumerate((("w", "T", "T"), ("T", "w", "w"))):
+        # One line per setting (the variant without its seed): each point the mean over the seeds run
+        # at that condition, its bar half their range.
+        settings = {}
+        for e in plan.envelopes.values():
+            if e["id"] in res.envelope:
+                settings.setdefault(self.unseeded(e["variant"]), {}).setdefault((e["T"], e["w"]), []).append(e)
+        for setting, by_condition in settings.items():
+            for row, (key, xs) in enumerate((("w", "T"), ("T", "w"))):
                 groups = {}
-                for e in es:
-                    groups.setdefault(e[key], []).append(e)
+                for (T, w), seeds in by_condition.items():
+                    groups.setdefault({"T": T, "w": w}[key], []).append(({"T": T, "w": w}, seeds))
                 for fixed, g in sorted(groups.items()):
                     if len(g) < 2:
                         continue
-                    g.sort(key=lambda e: e[xs])
-                    x = [e[xs] / (1e6 if xs == "w" else 1) for e in g]
+                    g.sort(key=lambda cs: cs[0][xs])
+                    x = [c[xs] / (1e6 if xs == "w" else 1) for c, _ in g]
                     fixed_txt = f"sigma_w = {fixed / 1e6:g} MPa" if key == "w" else f"T = {fixed:g} K"
                     for kind, style in (("peak", "-o"), ("residual", "--s")):
-                        c = [res.envelope[e["id"]][f"cohesion_{kind}"] / 1e3 for e in g]
-                        phi = [res.envelope[e["id"]][f"phi_{kind}_deg"] for e in g]
-                        lab = f"{kind}, {fixed_txt}{self.vlabel(v['name'])}"
-                        ax[row][0].plot(x, c, style, label=lab)
-                        ax[row][1].plot(x, phi, style, label=lab)
+                        lab = f"{kind}, {fixed_txt}{self.vlabel(setting)}"
+                        for col, (name, scale) in enumerate(((f"cohesion_{kind}", 1e-3), (f"phi_{kind}_deg", 1.0))):
+                            stats = [self.seed_stats([res.envelope[e["id"]][name] * scale for e in seeds]) for _, seeds in g]
+                            ax[row][col].errorbar(x, [m for m, _ in stats], yerr=[h for _, h in stats], fmt=style,
+                                                  capsize=3, label=lab)
                     drawn[row] = True
         for row, (xl, need) in enumerate((("T (K)", "two temperatures at one sigma_w"),
                                           ("sigma_w (MPa)", "two water pressures at one T"))):
@@ -286,7 +315,8 @@ class Writer:
                     a.legend(fontsize=7)
                 else:
                     a.text(0.5, 0.5, f"needs {need}", ha="center", va="center", transform=a.transAxes)
-        fig.suptitle("Mohr-Coulomb fits of peak and residual q (envelope.json of each condition)")
+        fig.suptitle("Mohr-Coulomb fits of peak and residual q (envelope.json of each condition; points: the mean "
+                     "over the seeds, bars: half their range)", fontsize=10)
         fig.tight_layout()
         self.fig(fig, "envelopes.png", "c and phi against T and sigma_w")
         self.p("| condition | sigma_3 (kPa) | peak c (kPa) | peak phi (deg) | R2 | residual c (kPa) | "
@@ -305,6 +335,115 @@ class Writer:
                    f"{_num(j['phi_residual_deg'], '.1f')} | {_num(j['r2_residual'], '.3f')} |")
         self.p("", "Two pressures give an exact line (R2 = 1); the peak is the largest q of the run, the residual "
                "the mean q over its last 0.02 of axial strain.", "")
+
+    @staticmethod
+    def seed_stats(values):
+        """Mean and half the range of one value over the seeds (half range 0 with one seed)."""
+        vals = [v for v in values if v is not None and math.isfinite(v)]
+        if not vals:
+            return math.nan, 0.0
+        return sum(vals) / len(vals), (max(vals) - min(vals)) / 2
+
+    def seed_scatter(self):
+        """The same condition and setting on several specimens: how far the seeds differ."""
+        plan, res = self.plan, self.res
+        groups = {}
+        for eid, e in plan.envelopes.items():
+            if eid in res.envelope:
+                groups.setdefault((self.unseeded(e["variant"]), e["T"], e["w"]), []).append(e)
+        env_groups = {k: g for k, g in groups.items() if len(g) > 1}
+        runs = {}
+        for rid, r in plan.runs.items():
+            if rid in res.summary:
+                runs.setdefault((self.unseeded(r["variant"]), r["T"], r["w"], r["s3"]), []).append(r)
+        run_groups = {k: g for k, g in runs.items() if len(g) > 1}
+        if not env_groups and not run_groups:
+            return
+        self.p("### Seed-to-seed scatter", "",
+               "The same condition and setting on different specimens (seeds): the mean, then each seed's value. "
+               "A difference between conditions smaller than this scatter is not a result.", "")
+        if env_groups:
+            self.p("| condition | seeds | peak c (kPa) | peak phi (deg) | residual c (kPa) | residual phi (deg) |",
+                   "|---|---|---|---|---|---|")
+            for (v, T, w), g in sorted(env_groups.items(), key=lambda kv: kv[0][1:]):
+                seeds = ", ".join(str(plan.runs[e["runs"][0]]["seed"]) for e in g)
+                cells = [_scatter([res.envelope[e["id"]][k] * sc for e in g])
+                         for k, sc in (("cohesion_peak", 1e-3), ("phi_peak_deg", 1), ("cohesion_residual", 1e-3),
+                                       ("phi_residual_deg", 1))]
+                self.p(f"| {T:g} K, {w / 1e6:g} MPa{self.vlabel(v)} | {seeds} | " + " | ".join(cells) + " |")
+            self.p("")
+        if run_groups:
+            self.p("| run (T, sigma_w, sigma_3) | seeds | peak q (kPa) | eps_a at peak (%) | residual q (kPa) | "
+                   "broken at the end (%) | band type |", "|---|---|---|---|---|---|---|")
+            for (v, T, w, s3), g in sorted(run_groups.items(), key=lambda kv: kv[0][1:]):
+                sm = [res.summary[r["id"]] for r in g]
+                broken = [100 * sum(x[f"broken_{k}"] for k in MODES) / x["bonds_initial"] if x["bonds_initial"] else None
+                          for x in sm]
+                types = ", ".join(str(res.band_type(r["id"])[0]) for r in g)
+                self.p(f"| {_label(g[0])}{self.vlabel(v)} | {', '.join(str(r['seed']) for r in g)} | "
+                       f"{_scatter([x['peak_q'] / 1e3 for x in sm], 0)} | {_scatter([100 * x['eps_a_at_peak'] for x in sm], 2)} | "
+                       f"{_scatter([x['residual_q'] / 1e3 for x in sm], 0)} | {_scatter(broken)} | {types} |")
+            self.p("")
+
+    def band_cases(self):
+        """The runs of the `bands` part: curves, band geometry at C, D, E, and their pictures."""
+        plan, res = self.plan, self.res
+        rids = [rid for rid, r in plan.runs.items() if "band" in r["roles"] and rid in res.summary]
+        if not rids:
+            return
+        rids.sort(key=lambda r: (plan.runs[r]["T"], plan.runs[r]["w"]))
+        sizes = sorted({plan.runs[r]["particles"] for r in rids})
+        self.p(f"### The band cases ({', '.join(f'{n:,}' for n in sizes)} discs)", "")
+        fig, ax = self.plt.subplots(1, 3, figsize=(14, 4.2))
+        for r in rids:
+            h = read_history(os.path.join(plan.runs[r]["dir"], "history.csv"))
+            if not h:
+                continue
+            lab = _label(plan.runs[r])
+            b0 = h["bonds_intact"][0] or 1
+            ax[0].plot([100 * e for e in h["eps_a"]], [q / 1e3 for q in h["q"]], label=lab)
+            ax[1].plot([100 * e for e in h["eps_a"]], [100 * v for v in h["eps_v"]], label=lab)
+            ax[2].plot([100 * e for e in h["eps_a"]], [100 * (1 - b / b0) for b in h["bonds_intact"]], label=lab)
+        for a, yl in zip(ax, ("q (kPa)", "eps_v (%, dilation negative)", "bonds broken since O (%)")):
+            a.set_xlabel("axial strain (%)")
+            a.set_ylabel(yl)
+            a.grid(alpha=0.3)
+        ax[0].legend(fontsize=8)
+        fig.tight_layout()
+        self.fig(fig, "band_cases_curves.png", "q, eps_v and broken bonds against axial strain, the band cases")
+        self.p("| run | peak q (kPa) at (%) | residual q (kPa) | " +
+               " | ".join(f"{S}: thickness D50, inclination deg" for S in plan.band_states) + " |",
+               "|---|---|---|" + "---|" * len(plan.band_states))
+        for r in rids:
+            sm = res.summary[r]
+            cells = []
+            for S in plan.band_states:
+                b = res.band(r, S)
+                cells.append("not reached" if b is None else "no band" if not b[2] else
+                             f"{_num(b[3], '.1f')}, {_num(b[4], '.1f')} (type {b[1]})")
+            self.p(f"| {_label(plan.runs[r])} | {sm['peak_q'] / 1e3:.0f} at {100 * sm['eps_a_at_peak']:.2f} | "
+                   f"{sm['residual_q'] / 1e3:.0f} | " + " | ".join(cells) + " |")
+        self.p("")
+        # Pictures at C, D and E side by side: one row per case, mosaic then bond breakage.
+        for kind, what in (("mosaic", "deformation (initial blocks)"), ("bond_breakage", "bond breakage")):
+            files = [[os.path.join(plan.runs[r]["dir"], "localization", f"{S}_since_O_{kind}.png")
+                      for S in plan.band_states] for r in rids]
+            if not any(os.path.exists(f) for row in files for f in row):
+                continue
+            fig, ax = self.plt.subplots(len(rids), len(plan.band_states), figsize=(3.6 * len(plan.band_states),
+                                                                                   3.8 * len(rids)), squeeze=False)
+            for i, (r, row) in enumerate(zip(rids, files)):
+                for j, (S, f) in enumerate(zip(plan.band_states, row)):
+                    a = ax[i][j]
+                    a.axis("off")
+                    if os.path.exists(f):
+                        a.imshow(self.plt.imread(f))
+                    else:
+                        a.text(0.5, 0.5, "not analysed", ha="center", va="center", transform=a.transAxes)
+                    a.set_title(f"{_label(plan.runs[r])}, {S}", fontsize=8)
+            fig.suptitle(f"The band cases at {', '.join(plan.band_states)}: {what}", fontsize=10)
+            fig.tight_layout()
+            self.fig(fig, f"band_cases_{kind}.png", f"the band cases at C, D and E, {what}")
 
     def failure_modes(self):
         plan, res = self.plan, self.res
@@ -549,6 +688,8 @@ def write(plan, log=None, partial=False):
         w.failures()
         w.checks()
         w.envelopes()
+        w.seed_scatter()
+        w.band_cases()
         w.failure_modes()
         w.band_strain()
         w.band_map()
