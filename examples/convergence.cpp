@@ -165,6 +165,12 @@ std::string pct(double v, int digits = 1) { return std::isfinite(v) ? fmt::forma
 std::string whole(double v) { return std::isfinite(v) ? fmt::format("{:.0f}", v) : "-"; }
 std::string signed_pct(double v) { return std::isfinite(v) ? fmt::format("{:+.1f}", 100 * v) : "-"; }
 
+/// A mean change against its limit; "unresolved" where the seeds' noise hides a change at the limit.
+std::string verdict(const p::seed_mean_change& c) {
+    if (!std::isfinite(c.change)) return "-";
+    return std::string(c.passes() ? "passes" : "FAILS") + (c.resolved() ? "" : ", unresolved");
+}
+
 /// The check over seeds as a table: one row per quantity, then the verdict.
 std::string seed_table(const p::seed_check_result& r) {
     std::string t = fmt::format(
@@ -178,7 +184,7 @@ std::string seed_table(const p::seed_check_result& r) {
         auto value = [&](double v) { return q ? whole(v / 1e3) : pct(v) + " %"; };
         t += fmt::format("| {} | {} | {} | {}{} | {}{} | {}{} | {:.0f}{} | {} |\n", name, value(c.mean), value(c.mean_half),
                          pct(c.change), unit, pct(c.standard_error), unit, each, unit, 100 * c.tolerance, unit,
-                         !std::isfinite(c.change) ? "-" : !c.passes() ? "FAILS" : c.resolved() ? "passes" : "passes, unresolved");
+                         verdict(c));
     };
     row("peak q (kPa)", r.peak, true);
     row("residual q (kPa)", r.residual, true);
@@ -220,7 +226,8 @@ int main(int argc, char** argv) {
                     "--pairs: the folders are pairs, a knob's value then its half, each pair on its own specimen\n"
                     "(seed); each pair is compared as above, then the seed means are (--table seeds): the change\n"
                     "of the means against the same limits, the standard error of the paired differences beside\n"
-                    "it (\"unresolved\" where twice that error exceeds the limit), and each specimen's own change.\n"
+                    "it (\"unresolved\" where twice that error exceeds the limit: the seeds cannot tell a change\n"
+                    "at the limit from none), and each specimen's own change.\n"
                     "--tolerances prints the three limits (as fractions) and exits.\n",
                     100 * p::peak_tolerance, 100 * p::residual_tolerance, 100 * p::broken_share_tolerance);
                 return 0;

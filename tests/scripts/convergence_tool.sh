@@ -75,6 +75,13 @@ grep -q "^| broken at 1 % (share of the bonds) | 20.0 % | 23.0 % | 3.0 points | 
   fail "--pairs broken share: $(cat "$dir/seeds.txt")"
 "$conv" --pairs "$dir/p1" "$dir/p1h" "$dir/p2" "$dir/p2h" >"$dir/pairs.txt" 2>&1 || fail "convergence --pairs: $(cat "$dir/pairs.txt")"
 grep -q "residual 20.0 %, .*: FAILS" "$dir/pairs.txt" || fail "--pairs does not show each pair failing alone: $(cat "$dir/pairs.txt")"
+# A mean change over the limit with more noise than the limit: FAILS, unresolved. Residuals 720 /
+# 500 and 400 / 500: means 560 / 500, 12 %; differences +220 and -100: sd 226.3, standard error 160
+# kPa = 32 % of 500.
+folder p3 1000 720 800 600
+"$conv" --pairs --table seeds "$dir/p3" "$dir/p1h" "$dir/p2" "$dir/p2h" >"$dir/seeds2.txt" 2>&1 || fail "convergence --pairs: $(cat "$dir/seeds2.txt")"
+grep -q "^| residual q (kPa) | 560 | 500 | 12.0 % | 32.0 % | +44.0, -20.0 % | 10 % | FAILS, unresolved |" "$dir/seeds2.txt" ||
+  fail "--pairs failing unresolved residual: $(cat "$dir/seeds2.txt")"
 "$conv" --pairs "$dir/p1" "$dir/p1h" "$dir/p2" >"$dir/odd.txt" 2>&1
 (($? == 2)) && grep -q "got 3 folders" "$dir/odd.txt" || fail "an odd number of folders under --pairs was not refused: $(cat "$dir/odd.txt")"
 
