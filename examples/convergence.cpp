@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -123,6 +124,8 @@ run_folder read_run(const std::string& dir) {
 }
 
 constexpr double residual_from = 0.05;
+/// The strain over which the residual is averaged: the protocol's last 2 %, or --residual-window.
+double residual_window = 0.02;
 
 /// The rows up to `end` of axial strain, with peak and residual (mean q over the last 2 % of
 /// strain, as the protocol's) over that range.
@@ -137,7 +140,7 @@ p::biaxial_result up_to(const p::biaxial_result& full, double end) {
     double sum = 0;
     int count = 0;
     for (const auto& s : r.history)
-        if (s.eps_a >= end - 0.02) sum += s.q, ++count;
+        if (s.eps_a >= end - residual_window) sum += s.q, ++count;
     // A residual is the end of a test's softening: none before 5 % of axial strain.
     r.residual_q = count && end >= residual_from - 1e-9 ? sum / count : NAN;
     return r;
@@ -211,7 +214,7 @@ int main(int argc, char** argv) {
             if (a == "--help") {
                 fmt::print(
                     "Usage: convergence [--against previous|first | --pairs] [--table runs|cost|holds|seeds] [--csv FILE]\n"
-                    "                   [--json FILE] DIR DIR [DIR...]\n"
+                    "                   [--json FILE] [--residual-window EPS] DIR DIR [DIR...]\n"
                     "       convergence --tolerances\n"
                     "The quasi-static check across biaxial result folders of one specimen: each folder after the\n"
                     "first is the next halving of a knob (strain rate, tolerance or increment) and is compared\n"
@@ -228,9 +231,22 @@ int main(int argc, char** argv) {
                     "of the means against the same limits, the standard error of the paired differences beside\n"
                     "it (\"unresolved\" where twice that error exceeds the limit: the seeds cannot tell a change\n"
                     "at the limit from none), and each specimen's own change.\n"
+                    "--residual-window EPS: average the residual over the last EPS of axial strain instead of\n"
+                    "the protocol's 0.02 (0 < EPS <= 0.05), to see how much of a residual's change is the\n"
+                    "post-peak sawtooth that the window averages over.\n"
                     "--tolerances prints the three limits (as fractions) and exits.\n",
                     100 * p::peak_tolerance, 100 * p::residual_tolerance, 100 * p::broken_share_tolerance);
                 return 0;
+            }
+            if (a == "--residual-window") {
+                const std::string v = k + 1 < argc ? argv[++k] : "";
+                char* end = nullptr;
+                const double w = std::strtod(v.c_str(), &end);
+                if (v.empty() || *end != '\0' || !(w > 0 && w <= residual_from))
+                    throw mhbs_examples::usage_error(fmt::format(
+                        "--residual-window must be an axial strain in (0, {:g}], got '{}'", residual_from, v));
+                residual_window = w;
+                continue;
             }
             if (a == "--pairs") {
                 pairs = true;

@@ -85,7 +85,19 @@ grep -q "^| residual q (kPa) | 560 | 500 | 12.0 % | 32.0 % | +44.0, -20.0 % | 10
 "$conv" --pairs "$dir/p1" "$dir/p1h" "$dir/p2" >"$dir/odd.txt" 2>&1
 (($? == 2)) && grep -q "got 3 folders" "$dir/odd.txt" || fail "an odd number of folders under --pairs was not refused: $(cat "$dir/odd.txt")"
 
-# 8: the limits as scripts read them, and refusals.
+# 8: --residual-window: w is a with q 1000 kPa at 2 and 3 %. Over the protocol's last 2 % (rows at
+# 4, 5, 6 %) both residuals are 500 kPa; over the last 4 % (rows 2-6 %) w's is (2 x 1000 + 3 x 500) / 5
+# = 700 kPa, 40 % over a's 500.
+folder w 1000 500 800 600
+sed -i 's/^\(200,2,0.02,0,0,\)500000,/\11000000,/; s/^\(300,3,0.03,0,0,\)500000,/\11000000,/' "$dir/w/history.csv"
+"$conv" "$dir/w" "$dir/a" >"$dir/w2.txt" 2>&1 || fail "convergence w a: $(cat "$dir/w2.txt")"
+grep -q "residual 0.0 %" "$dir/w2.txt" || fail "w a over the last 2 %: $(cat "$dir/w2.txt")"
+"$conv" --residual-window 0.04 "$dir/w" "$dir/a" >"$dir/w4.txt" 2>&1 || fail "convergence --residual-window: $(cat "$dir/w4.txt")"
+grep -q "residual 40.0 %" "$dir/w4.txt" || fail "w a over the last 4 %: $(cat "$dir/w4.txt")"
+"$conv" --residual-window 0.1 "$dir/w" "$dir/a" >"$dir/w10.txt" 2>&1
+(($? == 2)) && grep -q "got '0.1'" "$dir/w10.txt" || fail "a window over 5 % was not refused: $(cat "$dir/w10.txt")"
+
+# 9: the limits as scripts read them, and refusals.
 [[ $("$conv" --tolerances) == "peak 0.05 residual 0.1 broken_share 0.05" ]] || fail "--tolerances: $("$conv" --tolerances)"
 "$conv" "$dir/a" >"$dir/one.txt" 2>&1
 (($? == 2)) || fail "one folder was not refused with exit code 2"
