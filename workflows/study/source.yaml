@@ -48,7 +48,7 @@ band_state: E
 band_states: CDE
 cost:                        # the dry run's estimate (scripts/study.sh --plan), measured at 274 K / 10 MPa / 1 MPa, seed 1
   seconds_per_disc_step: 4.2e-8          # one core: 1,500 discs 4.1e-8, 6,000 discs 4.3e-8 (c922b5d)
-  shear_steps_to_10_percent: {1500: 3.63e+6, 6000: 6.97e+6, 24000: 8.63e+6}   # benchmarks/results/equilibrium, speed_accuracy
+  shear_steps_to_10_percent: {1500: 3.63e+6, 6000: 5.70e+6, 24000: 8.63e+6}   # 6,000: mean of seeds 1-4 (5.1-7.0 M), benchmarks/results/equilibrium
   seconds_per_disc_before_shear: 0.01    # generation and consolidation: 6,000 discs 38 s on one core
 resources:                   # Slurm: a 6,000-disc run about 30 min on one core, a 24,000-disc one about 2.5 h
   biaxial: {mem_mb: 1000, runtime: 300}
