@@ -124,12 +124,12 @@ run_folder read_run(const std::string& dir) {
 }
 
 constexpr double residual_from = 0.05;
-/// The strain over which the residual is averaged: the protocol's last 2 %, or --residual-window.
-double residual_window = 0.02;
+/// The protocol's residual: the mean q over the last 2 % of strain.
+constexpr double protocol_residual_window = 0.02;
 
-/// The rows up to `end` of axial strain, with peak and residual (mean q over the last 2 % of
-/// strain, as the protocol's) over that range.
-p::biaxial_result up_to(const p::biaxial_result& full, double end) {
+/// The rows up to `end` of axial strain, with peak and residual (mean q over the last `window` of
+/// strain) over that range.
+p::biaxial_result up_to(const p::biaxial_result& full, double end, double window) {
     p::biaxial_result r;
     r.bonds_initial = full.bonds_initial;
     r.peak_in_ramp = full.peak_in_ramp;
@@ -140,7 +140,7 @@ p::biaxial_result up_to(const p::biaxial_result& full, double end) {
     double sum = 0;
     int count = 0;
     for (const auto& s : r.history)
-        if (s.eps_a >= end - residual_window) sum += s.q, ++count;
+        if (s.eps_a >= end - window) sum += s.q, ++count;
     // A residual is the end of a test's softening: none before 5 % of axial strain.
     r.residual_q = count && end >= residual_from - 1e-9 ? sum / count : NAN;
     return r;
@@ -203,6 +203,7 @@ int main(int argc, char** argv) {
         std::vector<std::string> dirs;
         std::string csv_path, json_path, table = "all";
         bool against_first = false, pairs = false;
+        double residual_window = protocol_residual_window;
         for (int k = 1; k < argc; ++k) {
             const std::string a = argv[k];
             if (a == "--tolerances") {
@@ -298,7 +299,7 @@ int main(int argc, char** argv) {
         for (std::size_t k = 0; k < runs.size(); ++k) {
             const auto& r = runs[k];
             // Each run's own numbers over its whole range; the comparison over the range both reached.
-            const auto own = up_to(r.rows, r.rows.history.back().eps_a);
+            const auto own = up_to(r.rows, r.rows.history.back().eps_a, residual_window);
             const double ev5 = value_at(own, 0.05, &p::biaxial_sample::eps_v);
             const double ev10 = value_at(own, 0.10, &p::biaxial_sample::eps_v);
             const double b1 = p::broken_share_at(own, 0.01), b5 = p::broken_share_at(own, 0.05);
@@ -308,7 +309,8 @@ int main(int argc, char** argv) {
                 const auto& base = runs[against_first ? 0 : k - 1];
                 const double end = std::min(base.rows.history.back().eps_a, r.rows.history.back().eps_a);
                 // "setting": the pair differs in any knob; 1 and 0.5 stand for "this run" and "the next".
-                h = p::halving_check(up_to(base.rows, end), up_to(r.rows, end), 1.0, "setting");
+                h = p::halving_check(up_to(base.rows, end, residual_window), up_to(r.rows, end, residual_window), 1.0,
+                                     "setting");
                 against = fmt::format("to {:.2g} %: peak {} %, residual {} %, broken {} / {} points: {}", 100 * end,
                                       pct(h.peak_change), pct(h.residual_change), pct(h.broken_change[0]),
                                       pct(h.broken_change[1]), passes(h) ? "passes" : "FAILS");

@@ -10,10 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "mhbs/core/error.hpp"
 #include "mhbs/protocol/rate_check.hpp"
@@ -62,6 +59,7 @@ inline seed_mean_change seed_change(const std::vector<std::array<double, 2>>& va
         a += v[0];
         b += v[1];
         diff.push_back(v[0] - v[1]);
+        c.per_seed.push_back(relative ? (v[0] - v[1]) / std::abs(v[1]) : v[0] - v[1]);
     }
     if (diff.empty()) return c;
     const double n = double(diff.size());
@@ -69,9 +67,6 @@ inline seed_mean_change seed_change(const std::vector<std::array<double, 2>>& va
     c.mean_half = b / n;
     const double scale = relative ? std::abs(c.mean_half) : 1.0;
     c.change = scale > 0 ? std::abs(c.mean - c.mean_half) / scale : (c.mean == c.mean_half ? 0.0 : INFINITY);
-    for (const auto& v : values)
-        if (std::isfinite(v[0]) && std::isfinite(v[1]))
-            c.per_seed.push_back(relative ? (v[0] - v[1]) / std::abs(v[1]) : v[0] - v[1]);
     if (diff.size() > 1 && scale > 0) {
         const double mean_diff = (a - b) / n;
         double ss = 0;

@@ -78,8 +78,21 @@ def options_text(options):
     return "\n".join(options) + "\n"
 
 
+def holds(keep, options):
+    """KEEP_DIR holds a finished store of the job with these options."""
+    try:
+        with open(os.path.join(keep, "options.txt")) as f:
+            return f.read() == options_text(options)
+    except OSError:
+        return False
+
+
 def store(job, keep, options, pictures=False):
     os.makedirs(keep, exist_ok=True)
+    # The marker goes first and comes back last: an interrupted store over an older one is not taken
+    # for the older job.
+    if os.path.exists(os.path.join(keep, "options.txt")):
+        os.remove(os.path.join(keep, "options.txt"))
     if pictures:
         keep_pictures(job, keep)
     for name in KEPT:
@@ -97,13 +110,10 @@ def store(job, keep, options, pictures=False):
 
 
 def restore(job, keep, options):
-    marker = os.path.join(keep, "options.txt")
-    if not os.path.exists(marker):
-        return 1
-    with open(marker) as f:
-        if f.read() != options_text(options):
+    if not holds(keep, options):
+        if os.path.exists(os.path.join(keep, "options.txt")):
             print(f"keep_results: {keep} holds this job with other options; running it again", file=sys.stderr)
-            return 1
+        return 1
     os.makedirs(job, exist_ok=True)
     for name in os.listdir(keep):
         if name != "options.txt" and os.path.isfile(os.path.join(keep, name)):

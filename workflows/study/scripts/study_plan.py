@@ -12,6 +12,8 @@ import os
 import re
 import subprocess
 
+import keep_results  # beside this file: the Snakefile and the report put this folder on the path
+
 @functools.lru_cache(maxsize=None)
 def equilibrium_temperature(bin_dir, water_pressure):
     """T_eq(sigma_w) of Eq. 12 from the project's own mh_properties (docs/hydrate.md)."""
@@ -94,8 +96,6 @@ class Plan:
                 options[str(k)] = str(x)
             v = {"name": name, "particles": int(n), "seed": int(seed), "loading": lname, "policy": pname,
                  "options": options, "map_only": map_only}
-            if "strain-rate" in lopts:
-                v["strain_rate"] = num(lopts["strain-rate"])
             self._variant_by_name[name] = v
             self.variants.append(v)
         elif not map_only:
@@ -209,14 +209,7 @@ class Plan:
     # The dry run: what the study holds, what is kept, and what the rest costs.
     def is_kept(self, rid):
         """The run's small results are in `keep` with the options it would run with."""
-        if not self.keep:
-            return False
-        marker = os.path.join(self.kept_dir(self.runs[rid]["dir"]), "options.txt")
-        try:
-            with open(marker) as f:
-                return f.read() == "\n".join(self.runs[rid]["args"]) + "\n"
-        except OSError:
-            return False
+        return bool(self.keep) and keep_results.holds(self.kept_dir(self.runs[rid]["dir"]), self.runs[rid]["args"])
 
     def cpu_seconds(self, rid):
         """CPU seconds of one run from the config's `cost` (measured per disc and shear step, and shear

@@ -46,13 +46,24 @@ def read_history(path):
         return {}
 
 
+def _finite(values):
+    return [v for v in values if v is not None and math.isfinite(v)]
+
+
+def _seed_stats(values):
+    """Mean and half the range of one value over the seeds (half range 0 with one seed)."""
+    vals = _finite(values)
+    if not vals:
+        return math.nan, 0.0
+    return sum(vals) / len(vals), (max(vals) - min(vals)) / 2
+
+
 def _scatter(values, digits=1):
     """'mean (a, b, ...)' of the seeds' values, '-' when none."""
-    vals = [v for v in values if v is not None and math.isfinite(v)]
+    vals = _finite(values)
     if not vals:
         return "-"
-    mean = sum(vals) / len(vals)
-    return f"{mean:.{digits}f}" + (f" ({', '.join(f'{v:.{digits}f}' for v in vals)})" if len(vals) > 1 else "")
+    return f"{_seed_stats(vals)[0]:.{digits}f}" + (f" ({', '.join(f'{v:.{digits}f}' for v in vals)})" if len(vals) > 1 else "")
 
 
 def health(history, confining):
@@ -202,6 +213,14 @@ class Writer:
         """A variant's name without its seed: the runs of one setting on different specimens."""
         return re.sub(r"-seed\d+-", "-", variant)
 
+    def envelopes_over_seeds(self):
+        """The fitted envelopes by (setting, T, sigma_w): one per seed run at that condition."""
+        groups = {}
+        for e in self.plan.envelopes.values():
+            if e["id"] in self.res.envelope:
+                groups.setdefault((self.unseeded(e["variant"]), e["T"], e["w"]), []).append(e)
+        return groups
+
     # Sections.
     def header(self):
         plan = self.plan
@@ -283,9 +302,8 @@ class Writer:
         # One line per setting (the variant without its seed): each point the mean over the seeds run
         # at that condition, its bar half their range.
         settings = {}
-        for e in plan.envelopes.values():
-            if e["id"] in res.envelope:
-                settings.setdefault(self.unseeded(e["variant"]), {}).setdefault((e["T"], e["w"]), []).append(e)
+        for (setting, T, w), seeds in self.envelopes_over_seeds().items():
+            settings.setdefault(setting, {})[(T, w)] = seeds
         for setting, by_condition in settings.items():
             for row, (key, xs) in enumerate((("w", "T"), ("T", "w"))):
                 groups = {}
@@ -300,7 +318,7 @@ class Writer:
                     for kind, style in (("peak", "-o"), ("residual", "--s")):
                         lab = f"{kind}, {fixed_txt}{self.vlabel(setting)}"
                         for col, (name, scale) in enumerate(((f"cohesion_{kind}", 1e-3), (f"phi_{kind}_deg", 1.0))):
-                            stats = [self.seed_stats([res.envelope[e["id"]][name] * scale for e in seeds]) for _, seeds in g]
+                            stats = [_seed_stats([res.envelope[e["id"]][name] * scale for e in seeds]) for _, seeds in g]
                             ax[row][col].errorbar(x, [m for m, _ in stats], yerr=[h for _, h in stats], fmt=style,
                                                   capsize=3, label=lab)
                     drawn[row] = True
@@ -336,22 +354,10 @@ class Writer:
         self.p("", "Two pressures give an exact line (R2 = 1); the peak is the largest q of the run, the residual "
                "the mean q over its last 0.02 of axial strain.", "")
 
-    @staticmethod
-    def seed_stats(values):
-        """Mean and half the range of one value over the seeds (half range 0 with one seed)."""
-        vals = [v for v in values if v is not None and math.isfinite(v)]
-        if not vals:
-            return math.nan, 0.0
-        return sum(vals) / len(vals), (max(vals) - min(vals)) / 2
-
     def seed_scatter(self):
         """The same condition and setting on several specimens: how far the seeds differ."""
         plan, res = self.plan, self.res
-        groups = {}
-        for eid, e in plan.envelopes.items():
-            if eid in res.envelope:
-                groups.setdefault((self.unseeded(e["variant"]), e["T"], e["w"]), []).append(e)
-        env_groups = {k: g for k, g in groups.items() if len(g) > 1}
+        env_groups = {k: g for k, g in self.envelopes_over_seeds().items() if len(g) > 1}
         runs = {}
         for rid, r in plan.runs.items():
             if rid in res.summary:
