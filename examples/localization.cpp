@@ -551,7 +551,9 @@ state_results analyse_states(const options& opt, const saved_run& run, double ra
 }
 
 /// Spec section 10: the breakage after the peak concentrates in the band. Share of the bonds
-/// broken since B that lie inside the bands of each later state (deformation, APR if none).
+/// broken since B that lie inside the bands of each later state (deformation, APR if none), and
+/// the share of that state's discs the bands hold: breakage concentrates where the first exceeds
+/// the second.
 mhbs::io::json_object breakage_since_b(const std::string& in, const std::vector<state_info>& states,
                                        const bands_per_state& band_since_o) {
     mhbs::io::json_object share_json;
@@ -563,13 +565,17 @@ mhbs::io::json_object breakage_since_b(const std::string& in, const std::vector<
         bool have_s = false;
         const auto at_s = m::read_broken_bonds(in, st.name, &have_s);
         if (!have_s || at_s.size() < at_b.size()) continue;
-        const auto share = m::breakage_inside_bands(at_s, at_b.size(), band_since_o.at(st.name));
-        fmt::print("bonds broken from B to {}: {} of {} inside the band(s) of {} ({:.1f} %)\n", st.name, share.inside,
-                   share.total, st.name, 100 * share.fraction());
+        const auto& bands = band_since_o.at(st.name);
+        const auto share = m::breakage_inside_bands(at_s, at_b.size(), bands);
+        const auto discs = m::read_disc_state(in, st.name);
+        const auto held = m::points_inside_bands(discs.x, discs.y, bands);
+        fmt::print("bonds broken from B to {}: {} of {} inside the band(s) of {} ({:.1f} %; the bands hold {:.1f} % of the discs)\n",
+                   st.name, share.inside, share.total, st.name, 100 * share.fraction(), 100 * held.fraction());
         mhbs::io::json_object sj;
         sj.integer("broken_since_B", (long long)share.total)
             .integer("inside", (long long)share.inside)
-            .number("fraction_inside", share.fraction());
+            .number("fraction_inside", share.fraction())
+            .number("discs_fraction_inside", held.fraction());
         share_json.object(std::string(1, st.name), sj);
     }
     return share_json;

@@ -48,6 +48,27 @@ TEST_CASE("breakage inside bands counts only the bonds broken after a state", "[
     CHECK(m::breakage_inside_bands(broken, 5, {horizontal}).fraction() == 0.0);
 }
 
+TEST_CASE("the share of points inside bands: what uniform breakage would put there", "[measure][band]") {
+    // A 10 x 10 grid of points at (i + 0.5) / 10, i = 0..9, in the unit square; a horizontal band
+    // from (0, 0.5) to (1, 0.5), 0.2 m thick, holds the rows at y = 0.45 and 0.55 (distance 0.05
+    // <= 0.1) but not those at 0.35 and 0.65 (0.15): 20 of 100 points, its area share 0.2.
+    std::vector<double> x, y;
+    for (int i = 0; i < 10; ++i)
+        for (int j = 0; j < 10; ++j) {
+            x.push_back((i + 0.5) / 10);
+            y.push_back((j + 0.5) / 10);
+        }
+    const m::band horizontal = band_from(0, 0.5, 1, 0.5, 0.2);
+    const auto s = m::points_inside_bands(x, y, {horizontal});
+    CHECK(s.total == 100);
+    CHECK(s.inside == 20);
+    CHECK(s.fraction() == Approx(0.2));
+    // A vertical band x in [0.4, 0.6] overlaps it in 4 points: 20 + 20 - 4 = 36 inside either.
+    CHECK(m::points_inside_bands(x, y, {horizontal, band_from(0.5, 0, 0.5, 1, 0.2)}).inside == 36);
+    CHECK(m::points_inside_bands(x, y, {}).inside == 0);
+    CHECK(m::points_inside_bands({}, {}, {horizontal}).fraction() == 0.0);
+}
+
 TEST_CASE("one band geometry: a strip with round ends, and the outline drawn from it", "[measure][band]") {
     // Horizontal band from (0, 0.5) to (1, 0.5), 0.2 m thick (h = 0.1).
     const m::band b = band_from(0, 0.5, 1, 0.5, 0.2);

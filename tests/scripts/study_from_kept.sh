@@ -45,6 +45,15 @@ print(f"| 274 K, 10 MPa (n250-seed1-rate0.0625-calibrated) | 500, 1000 | {e['coh
 EOF
 )
 check "the report's envelope row is the kept fit ($row)" grep -qF "$row" "$out/report.md"
+# The section-10 table reads the band case's softening off its kept summary: 1 - residual / peak q.
+soft=$(python3 - "$kept/runs/n250-seed1-rate0.0625-calibrated/T274K-w10MPa/sigma3_1000kPa/summary.json" <<'EOF'
+import json, sys
+s = json.load(open(sys.argv[1]))
+print(f"{100 * (1 - s['residual_q'] / s['peak_q']):.0f} %")
+EOF
+)
+check "the section-10 table gives the band case's softening from its kept summary ($soft)" \
+  grep -qE "^\| a peak followed by strain softening \| [^|]* \| $soft \|" "$out/report.md"
 check "the report has its seven figures, the band case's pictures among them" test "$(ls "$out"/report/*.png 2>/dev/null | wc -l)" -eq 7
 check "the report lists the one failed job" grep -qF "T400K-w10MPa/sigma3_1000kPa.log" "$out/report.md"
 echo "study from kept results: $passed passed, $failed failed"

@@ -17,3 +17,10 @@ if(TARGET mh_properties)
             ${CMAKE_CURRENT_BINARY_DIR}/from_kept)
   set_tests_properties(study.report_from_kept_results PROPERTIES LABELS study TIMEOUT 300)
 endif()
+# What the report reads of spec section 10 from one run, on a hand-made history (Python only, quick).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME study.section10_measures
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/scripts/section10_measures.py)
+  set_tests_properties(study.section10_measures PROPERTIES LABELS report TIMEOUT 60)
+endif()

@@ -1,6 +1,8 @@
 // The geometry of a shear band, written once: the distance to its centre segment, which points lie
-// inside it (within half its thickness of that segment), and its edges for drawing. Used for spec section 10's "the great majority of the later breakage lies in the
-// band": the share of bonds broken between two states that lie inside the bands of the later one.
+// inside it (within half its thickness of that segment), and its edges for drawing. Used for spec
+// section 10's "the great majority of the later breakage lies in the band": the share of bonds
+// broken between two states that lie inside the bands of the later one, against the share of the
+// discs the bands hold (what uniform breakage would give).
 #pragma once
 
 #include <algorithm>
@@ -70,6 +72,18 @@ struct band_share {
                 break;
             }
     }
+    return s;
+}
+
+/// Of the points (x[k], y[k]), e.g. the disc centres of a state, how many lie inside any of
+/// `bands`: for discs, the share of the specimen the bands hold, which is what the breakage share
+/// inside them would be if bonds broke anywhere alike.
+[[nodiscard]] inline band_share points_inside_bands(const std::vector<double>& x, const std::vector<double>& y,
+                                                    const std::vector<band>& bands) {
+    band_share s;
+    s.total = std::min(x.size(), y.size());
+    for (std::size_t k = 0; k < s.total; ++k)
+        if (inside_bands(bands, x[k], y[k])) ++s.inside;
     return s;
 }
 

@@ -172,6 +172,80 @@ def margin(plan, T, w):
         return None
 
 
+def breakage_rate(h):
+    """(eps_a midpoints, -d bonds_intact / d eps_a as a share of the initial bonds per unit strain)
+    between consecutive rows of a history; rows of equal strain are skipped."""
+    b0 = h["bonds_intact"][0] if h and h["bonds_intact"] else 0
+    mids, rates = [], []
+    if not b0:
+        return mids, rates
+    e, b = h["eps_a"], h["bonds_intact"]
+    for k in range(1, len(e)):
+        if e[k] > e[k - 1]:
+            mids.append(0.5 * (e[k] + e[k - 1]))
+            rates.append((b[k - 1] - b[k]) / b0 / (e[k] - e[k - 1]))
+    return mids, rates
+
+
+def _interpolate(xs, ys, x):
+    for k in range(1, len(xs)):
+        if xs[k] >= x:
+            t = (x - xs[k - 1]) / (xs[k] - xs[k - 1]) if xs[k] > xs[k - 1] else 1.0
+            return ys[k - 1] + t * (ys[k] - ys[k - 1])
+    return ys[-1] if ys else math.nan
+
+
+def _correlation(xs, ys):
+    n = len(xs)
+    if n < 3:
+        return math.nan
+    mx, my = sum(xs) / n, sum(ys) / n
+    sxy = sum((x - mx) * (y - my) for x, y in zip(xs, ys))
+    sxx, syy = sum((x - mx) ** 2 for x in xs), sum((y - my) ** 2 for y in ys)
+    return sxy / math.sqrt(sxx * syy) if sxx > 0 and syy > 0 else math.nan
+
+
+def section10_measures(h, summary, bands):
+    """What one run shows of spec section 10's single-test points, from its history, summary and
+    bands.json (the localization). Missing data give None.
+      softening: 1 - residual q / peak q;  dilation_after_peak: eps_v(peak) - eps_v(end) (dilation
+      negative, so > 0 means the specimen dilated after the peak);
+      broken_at_A, eps_A: share of the bonds broken by state A (initial yield), and where A is;
+      rate_peak_eps / peak_eps: where dN/d eps_a is largest, and where q is;
+      rate_q_correlation: of dN/d eps_a with q at the same strains (does the rate follow the curve);
+      in_band / band_discs: share of the bonds broken since B inside the bands of E, and of E's discs;
+      void_in / void_out: void-ratio change in the circles inside and outside the band;
+      omega_in / omega_out: their pure rotation value at the end (rad)."""
+    m = dict.fromkeys(("softening", "dilation_after_peak", "broken_at_A", "eps_A", "rate_peak_eps", "peak_eps",
+                       "rate_q_correlation", "in_band", "band_discs", "void_in", "void_out", "omega_in", "omega_out"))
+    if summary:
+        m["peak_eps"] = summary.get("eps_a_at_peak")
+        if summary.get("peak_q"):
+            m["softening"] = 1 - summary["residual_q"] / summary["peak_q"]
+    if h and len(h["eps_a"]) > 2:
+        b0 = h["bonds_intact"][0]
+        if summary and m["peak_eps"] is not None and "final_eps_v" in summary:
+            m["dilation_after_peak"] = _interpolate(h["eps_a"], h["eps_v"], m["peak_eps"]) - summary["final_eps_v"]
+        states = dict(zip(summary.get("states", ""), summary.get("states_eps_a", []))) if summary else {}
+        if b0 and "A" in states:
+            m["eps_A"] = states["A"]
+            m["broken_at_A"] = 1 - _interpolate(h["eps_a"], h["bonds_intact"], states["A"]) / b0
+        mids, rates = breakage_rate(h)
+        if rates:
+            m["rate_peak_eps"] = mids[max(range(len(rates)), key=lambda k: rates[k])]
+            m["rate_q_correlation"] = _correlation(rates, [_interpolate(h["eps_a"], h["q"], x) for x in mids])
+    share = (bands or {}).get("breakage_since_B_in_band", {}).get("E")
+    if share:
+        m["in_band"] = share.get("fraction_inside")
+        m["band_discs"] = share.get("discs_fraction_inside")
+    ev = (bands or {}).get("evolution")
+    if ev and "inside" in ev and "outside" in ev:
+        for side, key in (("inside", "in"), ("outside", "out")):
+            m[f"void_{key}"] = ev[side]["void_ratio_end"] - ev[side]["void_ratio_start"]
+            m[f"omega_{key}"] = ev[side]["omega_end"]
+    return m
+
+
 def _label(run):
     return f"{run['T']:g} K, {run['w'] / 1e6:g} MPa, {run['s3'] / 1e3:g} kPa"
 
@@ -400,7 +474,7 @@ class Writer:
         rids.sort(key=lambda r: (plan.runs[r]["T"], plan.runs[r]["w"]))
         sizes = sorted({plan.runs[r]["particles"] for r in rids})
         self.p(f"### The band cases ({', '.join(f'{n:,}' for n in sizes)} discs)", "")
-        fig, ax = self.plt.subplots(1, 3, figsize=(14, 4.2))
+        fig, ax = self.plt.subplots(1, 4, figsize=(18, 4.2))
         for r in rids:
             h = read_history(os.path.join(plan.runs[r]["dir"], "history.csv"))
             if not h:
@@ -410,13 +484,21 @@ class Writer:
             ax[0].plot([100 * e for e in h["eps_a"]], [q / 1e3 for q in h["q"]], label=lab)
             ax[1].plot([100 * e for e in h["eps_a"]], [100 * v for v in h["eps_v"]], label=lab)
             ax[2].plot([100 * e for e in h["eps_a"]], [100 * (1 - b / b0) for b in h["bonds_intact"]], label=lab)
-        for a, yl in zip(ax, ("q (kPa)", "eps_v (%, dilation negative)", "bonds broken since O (%)")):
+            mids, rates = breakage_rate(h)
+            line = ax[3].plot([100 * e for e in mids], rates, label=lab)[0]
+            peak = res.summary[r]["eps_a_at_peak"]
+            ax[3].axvline(100 * peak, color=line.get_color(), ls=":", lw=1)
+        for a, yl in zip(ax, ("q (kPa)", "eps_v (%, dilation negative)", "bonds broken since O (%)",
+                              "dN/d eps_a (% of the bonds per % of strain)")):
             a.set_xlabel("axial strain (%)")
             a.set_ylabel(yl)
             a.grid(alpha=0.3)
+        ax[3].set_xscale("log")
+        ax[3].set_xlim(left=0.01)
+        ax[3].set_title("breakage rate (dotted: the peak q)", fontsize=9)
         ax[0].legend(fontsize=8)
         fig.tight_layout()
-        self.fig(fig, "band_cases_curves.png", "q, eps_v and broken bonds against axial strain, the band cases")
+        self.fig(fig, "band_cases_curves.png", "q, eps_v, broken bonds and breakage rate against axial strain, the band cases")
         self.p("| run | peak q (kPa) at (%) | residual q (kPa) | " +
                " | ".join(f"{S}: thickness D50, inclination deg" for S in plan.band_states) + " |",
                "|---|---|---|" + "---|" * len(plan.band_states))
@@ -450,6 +532,118 @@ class Writer:
             fig.suptitle(f"The band cases at {', '.join(plan.band_states)}: {what}", fontsize=10)
             fig.tight_layout()
             self.fig(fig, f"band_cases_{kind}.png", f"the band cases at C, D and E, {what}")
+
+    def against_section_10(self):
+        """Spec section 10, point by point: what the band cases and the envelopes show."""
+        plan, res = self.plan, self.res
+        rids = sorted((r for r, x in plan.runs.items() if "band" in x["roles"] and r in res.summary),
+                      key=lambda r: (plan.runs[r]["T"], plan.runs[r]["w"]))
+        groups = self.envelopes_over_seeds()
+        if not rids and not groups:
+            return
+        self.p("### Against spec section 10", "",
+               "Each point of the behaviour the source reports (spec section 10), as the study measures it. "
+               "The band cases are single runs; the envelopes are the mean over their seeds. A verdict's "
+               "threshold is ours and stated in its row; a verdict counts the cases that meet it.", "")
+        if rids:
+            ms = {r: section10_measures(read_history(os.path.join(plan.runs[r]["dir"], "history.csv")),
+                                        res.summary[r], res.bands.get(r)) for r in rids}
+
+            def pct(x, d=1):
+                return _num(x, f".{d}f", 100)
+
+            def criteria(r):
+                avg = res.bands.get(r, {}).get("results", {}).get("E", {}).get("since_O", {}).get("average", {})
+                found = [v for k, v in avg.items() if re.fullmatch(r"band_\d+", k)]
+                b = max(found, key=lambda x: x.get("criteria", 0), default=None)
+                return (b.get("criteria", 0), b.get("criteria_names", "")) if b else (0, "")
+
+            def verdict(flags, yes="agrees", no="does not"):
+                known = [f for f in flags if f is not None]
+                if not known:
+                    return "not measured"
+                n = sum(known)
+                word = yes if n == len(known) else no if n == 0 else "partly"
+                return f"{word} ({n} of {len(known)})"
+
+            def row(says, how, cells, flags, yes="agrees", no="does not"):
+                self.p(f"| {says} | {how} | " + " | ".join(cells) + f" | {verdict(flags, yes, no)} |")
+
+            def flag(ok, *xs):
+                return None if any(x is None or (isinstance(x, float) and math.isnan(x)) for x in xs) else bool(ok)
+
+            self.p("| the source (spec section 10) | measured as | " + " | ".join(_label(plan.runs[r]) for r in rids) +
+                   " | verdict |", "|---|---|" + "---|" * len(rids) + "---|")
+            m = [ms[r] for r in rids]
+            row("a peak followed by strain softening", "1 - residual q / peak q (softening: above 10 %)",
+                [pct(x["softening"], 0) + " %" for x in m],
+                [flag(x["softening"] is not None and x["softening"] > 0.10, x["softening"]) for x in m])
+            row("with dilatancy", "eps_v at the peak minus at the end (dilated after the peak: above 0)",
+                [pct(x["dilation_after_peak"], 2) + " %" for x in m],
+                [flag(x["dilation_after_peak"] is not None and x["dilation_after_peak"] > 0, x["dilation_after_peak"])
+                 for x in m])
+            row("dilatancy concentrated in the band; its void ratio jumps after the peak, outside nearly flat",
+                "void-ratio change in the circles inside / outside the band of E, from O (concentrated: inside "
+                "above twice outside)",
+                [f"{_num(x['void_in'], '+.3f')} / {_num(x['void_out'], '+.3f')}" for x in m],
+                [flag(x["void_in"] is not None and x["void_in"] > 2 * abs(x["void_out"]), x["void_in"], x["void_out"])
+                 for x in m])
+            row("little bond breakage before initial yield (A)", "bonds broken by A, and A's axial strain (little: below 5 %)",
+                [pct(x["broken_at_A"]) + f" % at {pct(x['eps_A'], 2)} %" for x in m],
+                [flag(x["broken_at_A"] is not None and x["broken_at_A"] < 0.05, x["broken_at_A"]) for x in m])
+            row("dN/d eps_a largest just before the peak q",
+                "axial strain of the largest rate / of the peak (%; just before: at most 0.2 % of strain before it, "
+                "not after)",
+                [f"{pct(x['rate_peak_eps'], 2)} / {pct(x['peak_eps'], 2)}" for x in m],
+                [flag(x["rate_peak_eps"] is not None and x["peak_eps"] is not None and
+                      -0.002 <= x["rate_peak_eps"] - x["peak_eps"] <= 0.0002, x["rate_peak_eps"], x["peak_eps"])
+                 for x in m])
+            row("and follows the shape of the stress-strain curve",
+                "correlation of dN/d eps_a with q over the test (follows: above 0.5)",
+                [_num(x["rate_q_correlation"], ".2f") for x in m],
+                [flag(x["rate_q_correlation"] is not None and x["rate_q_correlation"] > 0.5, x["rate_q_correlation"])
+                 for x in m])
+            row("then a distinct band holds the great majority of the later breakage",
+                "bonds broken since B inside the bands of E / the share of E's discs those bands hold, and their "
+                "ratio (majority: above 50 %)",
+                [f"{pct(x['in_band'], 0)} / {pct(x['band_discs'], 0)} %" +
+                 (f" (x{x['in_band'] / x['band_discs']:.1f})" if x["in_band"] is not None and x["band_discs"] else "")
+                 for x in m],
+                [flag(x["in_band"] is not None and x["in_band"] > 0.5, x["in_band"]) for x in m])
+            row("force chains, stress rotation, velocity and APR localise in the same band",
+                "criteria (of deformation, stress, bond breakage, APR) that found the band of E, since O",
+                [f"{c} ({n})" if c else "none" for c, n in (criteria(r) for r in rids)],
+                [criteria(r)[0] >= 3 if r in res.bands else None for r in rids])
+            row("the pure rotation value keeps growing in the band, outside nearly flat",
+                "Omega at E in the circles inside / outside the band (rad; inside above twice outside)",
+                [f"{_num(x['omega_in'], '+.3f')} / {_num(x['omega_out'], '+.3f')}" for x in m],
+                [flag(x["omega_in"] is not None and abs(x["omega_in"]) > 2 * abs(x["omega_out"]), x["omega_in"],
+                      x["omega_out"]) for x in m])
+            self.p(f"| at the peak a criss-cross pattern of breakage | not measured by a number: the breakage "
+                   f"pictures (above) are at {', '.join(plan.band_states)}, after the peak | " +
+                   " | ".join("-" for _ in rids) + " | not measured |", "")
+        if groups:
+            self.p("| condition (seeds) | peak c (kPa): of the order of 1 MPa | residual c (kPa): none (below 100) | "
+                   "peak phi below residual phi (deg) |", "|---|---|---|---|")
+            flags = {"c": [], "r": [], "phi": []}
+            for (v, T, w), g in sorted(groups.items(), key=lambda kv: kv[0][1:]):
+                mean = {k: _seed_stats([res.envelope[e["id"]][k] for e in g])[0]
+                        for k in ("cohesion_peak", "cohesion_residual", "phi_peak_deg", "phi_residual_deg")}
+                seeds = ", ".join(str(plan.runs[e["runs"][0]]["seed"]) for e in g)
+                ok_c = 3e5 <= mean["cohesion_peak"] <= 3e6
+                ok_r = abs(mean["cohesion_residual"]) < 1e5
+                ok_phi = mean["phi_peak_deg"] < mean["phi_residual_deg"]
+                for k, ok in (("c", ok_c), ("r", ok_r), ("phi", ok_phi)):
+                    flags[k].append(ok)
+                self.p(f"| {T:g} K, {w / 1e6:g} MPa{self.vlabel(v)} ({seeds}) | "
+                       f"{_scatter([res.envelope[e['id']]['cohesion_peak'] / 1e3 for e in g], 0)}: "
+                       f"{'yes' if ok_c else 'no'} | "
+                       f"{_scatter([res.envelope[e['id']]['cohesion_residual'] / 1e3 for e in g], 0)}: "
+                       f"{'yes' if ok_r else 'no'} | "
+                       f"{mean['phi_peak_deg']:.1f} against {mean['phi_residual_deg']:.1f}: {'yes' if ok_phi else 'no'} |")
+            self.p(f"| verdict | {verdict(flags['c'])} | {verdict(flags['r'])} | {verdict(flags['phi'])} |", "",
+                   "Of the order of 1 MPa: 0.3-3 MPa. Where one seed's value differs from another's by more than "
+                   "the two conditions differ, the verdict is the mean's, not a result (see the seed scatter).", "")
 
     def failure_modes(self):
         plan, res = self.plan, self.res
@@ -696,6 +890,7 @@ def write(plan, log=None, partial=False):
         w.envelopes()
         w.seed_scatter()
         w.band_cases()
+        w.against_section_10()
         w.failure_modes()
         w.band_strain()
         w.band_map()
