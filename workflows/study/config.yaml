@@ -6,7 +6,7 @@
 name: default small study
 out: out/study               # results folder, relative to the repository
 report: ""                   # the report (empty: OUT/report.md); its figures go into a folder of its name
-report_head: ""              # hand-written text put before the results (full.yaml: docs/study.md's)
+report_head: ""              # hand-written text put before the results (source.yaml: docs/study.md's)
 bin: build/examples          # biaxial, localization, envelope, mh_properties (scripts/study.sh sets it)
 threads: 1                   # OpenMP threads per biaxial run (--threads); the runs fill the cores
 checkpoint_every: 0          # axial strain between checkpoints (0: none); an interrupted run resumes from one

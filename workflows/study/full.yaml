@@ -2,14 +2,15 @@
 # sigma_w = 10 MPa and for 5 and 20 MPa at 274 K; a band-type map of 24 (T, sigma_w) points at
 # sigma_3' = 1 MPa on both sides of the equilibrium line (T_eq = 279.0, 281.8, 284.7, 287.5 K at 5, 10,
 # 15, 20 MPa). The project's calibrated specimen (1,500 discs, 0.0625 1/s, to 15 %): 34 biaxial runs of
-# about 155 s each on one core. Its report is docs/study.md.
+# about 155 s each on one core. Not quasi-static at that size and rate (docs/calibration.md); the
+# study at size is source.yaml, whose report is docs/study.md. This one's: results/study/report.md.
 #   bash scripts/study.sh workflows/study/full.yaml            # here, both cores
 #   bash scripts/study.sh --slurm workflows/study/full.yaml    # through Slurm
 # config.yaml explains every key.
 name: the source's study (T, sigma_w)
 out: results/study
-report: docs/study.md
-report_head: workflows/study/study_head.md
+report: ""
+report_head: ""
 bin: build/examples
 threads: 1
 checkpoint_every: 0.01       # a stopped run (time limit, preemption) resumes from its last 1 % of strain

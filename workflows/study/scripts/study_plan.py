@@ -86,6 +86,10 @@ class Plan:
             return [(str(name), {str(k): str(v) for k, v in (opts or {}).items()}) for name, opts in c["loadings"].items()]
         return [(f"rate{fmt(r)}", {"strain-rate": fmt(r)}) for r in c.get("strain_rates", [0.0625])]
 
+    def variant(self, name):
+        """The variant of that name (a dict: particles, seed, loading, loading_options, policy, options)."""
+        return self._variant_by_name[name]
+
     def _variant(self, n, seed, lname, lopts, pname, popts, map_only=False):
         name = f"n{int(n)}-seed{int(seed)}-{lname}-{pname}"
         v = self._variant_by_name.get(name)
@@ -94,8 +98,8 @@ class Plan:
                        "max-strain": fmt(self.config.get("max_strain", 0.15))}
             for k, x in (popts or {}).items():
                 options[str(k)] = str(x)
-            v = {"name": name, "particles": int(n), "seed": int(seed), "loading": lname, "policy": pname,
-                 "options": options, "map_only": map_only}
+            v = {"name": name, "particles": int(n), "seed": int(seed), "loading": lname,
+                 "loading_options": dict(lopts), "policy": pname, "options": options, "map_only": map_only}
             self._variant_by_name[name] = v
             self.variants.append(v)
         elif not map_only:

@@ -295,6 +295,48 @@ class Writer:
                 groups.setdefault((self.unseeded(e["variant"]), e["T"], e["w"]), []).append(e)
         return groups
 
+    def config_file(self):
+        """The config the study was last started with (invocations.txt), relative to the repository."""
+        try:
+            with open(os.path.join(self.plan.out, "invocations.txt")) as f:
+                starts = [ln for ln in f if " start: " in ln and "--configfile" in ln]
+        except OSError:
+            return ""
+        if not starts:
+            return ""
+        words = starts[-1].split()
+        return self.rel(words[words.index("--configfile") + 1])
+
+    def made_by(self, rids):
+        """One line under a table: size, seeds, loading and commit of its runs, and the command."""
+        plan = self.plan
+        rids = list(dict.fromkeys(r for r in rids if r in plan.runs))
+        if not rids:
+            return
+        runs = [plan.runs[r] for r in rids]
+        sizes = ", ".join(f"{n:,}" for n in sorted({r["particles"] for r in runs}))
+        seeds = ", ".join(str(n) for n in sorted({r["seed"] for r in runs}))
+        loadings = {}
+        for r in runs:
+            v = plan.variant(r["variant"])
+            loadings[v["loading"]] = " ".join(f"--{k} {x}" for k, x in v["loading_options"].items())
+        loading = "; ".join(f"`{n}` ({o})" for n, o in loadings.items())
+        commits = {}
+        for r in runs:
+            try:
+                with open(os.path.join(r["dir"], "command.txt")) as f:
+                    for ln in f:
+                        if ln.startswith("version:"):
+                            c = ln.split()[1] if len(ln.split()) > 1 else "?"
+                            commits[c[:7]] = commits.get(c[:7], 0) + 1
+                            break
+            except OSError:
+                pass
+        made = ", ".join(f"{c} ({n})" if len(commits) > 1 else c for c, n in commits.items()) or "-"
+        cfg = self.config_file()
+        cmd = f"; command: `bash scripts/study.sh {cfg}`" if cfg else ""
+        self.p(f"*{len(rids)} run(s): {sizes} discs, seed(s) {seeds}; loading {loading}; commit {made}{cmd}.*", "")
+
     # Sections.
     def header(self):
         plan = self.plan
@@ -371,6 +413,7 @@ class Writer:
         if not plan.envelopes:
             self.p("No envelope in this study.", "")
             return
+        self.made_by([r for e in plan.envelopes.values() for r in e["runs"] if r in res.summary])
         fig, ax = self.plt.subplots(2, 2, figsize=(10, 7.5))
         drawn = [False, False]
         # One line per setting (the variant without its seed): each point the mean over the seeds run
@@ -442,6 +485,8 @@ class Writer:
         self.p("### Seed-to-seed scatter", "",
                "The same condition and setting on different specimens (seeds): the mean, then each seed's value. "
                "A difference between conditions smaller than this scatter is not a result.", "")
+        self.made_by([r for g in env_groups.values() for e in g for r in e["runs"]] +
+                     [r["id"] for g in run_groups.values() for r in g])
         if env_groups:
             self.p("| condition | seeds | peak c (kPa) | peak phi (deg) | residual c (kPa) | residual phi (deg) |",
                    "|---|---|---|---|---|---|")
@@ -474,6 +519,7 @@ class Writer:
         rids.sort(key=lambda r: (plan.runs[r]["T"], plan.runs[r]["w"]))
         sizes = sorted({plan.runs[r]["particles"] for r in rids})
         self.p(f"### The band cases ({', '.join(f'{n:,}' for n in sizes)} discs)", "")
+        self.made_by(rids)
         fig, ax = self.plt.subplots(1, 4, figsize=(18, 4.2))
         for r in rids:
             h = read_history(os.path.join(plan.runs[r]["dir"], "history.csv"))
@@ -545,6 +591,7 @@ class Writer:
                "Each point of the behaviour the source reports (spec section 10), as the study measures it. "
                "The band cases are single runs; the envelopes are the mean over their seeds. A verdict's "
                "threshold is ours and stated in its row; a verdict counts the cases that meet it.", "")
+        self.made_by(rids + [r for g in groups.values() for e in g for r in e["runs"] if r not in rids])
         if rids:
             ms = {r: section10_measures(read_history(os.path.join(plan.runs[r]["dir"], "history.csv")),
                                         res.summary[r], res.bands.get(r)) for r in rids}
@@ -652,6 +699,7 @@ class Writer:
         if not rids:
             self.p("No finished run.", "")
             return
+        self.made_by(rids)
         rids.sort(key=lambda r: (plan.runs[r]["variant"], plan.runs[r]["T"], plan.runs[r]["w"], plan.runs[r]["s3"]))
         fig, a = self.plt.subplots(figsize=(8, 0.9 + 0.32 * len(rids)))
         left = [0.0] * len(rids)
@@ -692,6 +740,7 @@ class Writer:
         if not rids:
             self.p("No analysed run.", "")
             return
+        self.made_by(rids)
         if s3_map is not None:
             self.p(f"Runs at sigma_3' = {float(s3_map) / 1e3:g} kPa; the band is the band of the four criteria's average "
                    "(`localization`, deformation since O, docs/analysis.md) that the most criteria found, the first "
@@ -736,6 +785,7 @@ class Writer:
         mp = plan.first_part("map")
         self.p("### Band-type map in the (T, sigma_w) plane", "")
         runs = [r for r in plan.runs.values() if "map" in r["roles"]]
+        self.made_by([r["id"] for r in runs if r["id"] in res.summary])
         if not runs:
             self.p("No map in this study.", "")
             return
@@ -816,6 +866,7 @@ class Writer:
     def runs_table(self):
         plan, res = self.plan, self.res
         self.p("### Every run", "")
+        self.made_by([r for r in plan.runs if r in res.summary])
         self.p("| run | status | peak q (kPa) | eps_a at peak (%) | residual q (kPa) | bonds | broken | band type |",
                "|---|---|---|---|---|---|---|---|")
         rows = []
