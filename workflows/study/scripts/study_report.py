@@ -592,6 +592,14 @@ class Writer:
                "The band cases are single runs; the envelopes are the mean over their seeds. A verdict's "
                "threshold is ours and stated in its row; a verdict counts the cases that meet it.", "")
         self.made_by(rids + [r for g in groups.values() for e in g for r in e["runs"] if r not in rids])
+        def verdict(flags, yes="agrees", no="does not"):
+            known = [f for f in flags if f is not None]
+            if not known:
+                return "not measured"
+            n = sum(known)
+            word = yes if n == len(known) else no if n == 0 else "partly"
+            return f"{word} ({n} of {len(known)})"
+
         if rids:
             ms = {r: section10_measures(read_history(os.path.join(plan.runs[r]["dir"], "history.csv")),
                                         res.summary[r], res.bands.get(r)) for r in rids}
@@ -604,14 +612,6 @@ class Writer:
                 found = [v for k, v in avg.items() if re.fullmatch(r"band_\d+", k)]
                 b = max(found, key=lambda x: x.get("criteria", 0), default=None)
                 return (b.get("criteria", 0), b.get("criteria_names", "")) if b else (0, "")
-
-            def verdict(flags, yes="agrees", no="does not"):
-                known = [f for f in flags if f is not None]
-                if not known:
-                    return "not measured"
-                n = sum(known)
-                word = yes if n == len(known) else no if n == 0 else "partly"
-                return f"{word} ({n} of {len(known)})"
 
             def row(says, how, cells, flags, yes="agrees", no="does not"):
                 self.p(f"| {says} | {how} | " + " | ".join(cells) + f" | {verdict(flags, yes, no)} |")
@@ -691,6 +691,43 @@ class Writer:
             self.p(f"| verdict | {verdict(flags['c'])} | {verdict(flags['r'])} | {verdict(flags['phi'])} |", "",
                    "Of the order of 1 MPa: 0.3-3 MPa. Where one seed's value differs from another's by more than "
                    "the two conditions differ, the verdict is the mean's, not a result (see the seed scatter).", "")
+            self.trends(groups)
+
+    def trends(self, groups):
+        """The source's premise (spec section 5): the bonds weaken as T rises and as sigma_w falls, so
+        the peak cohesion should fall with T and rise with sigma_w. Each line: the seed means along
+        one axis; against the largest half range of the seeds anywhere, the scatter."""
+        res = self.res
+        half = max((_seed_stats([res.envelope[e["id"]]["cohesion_peak"] for e in g])[1]
+                    for g in groups.values() if len(g) > 1), default=None)
+        rows = []
+        for setting in sorted({k[0] for k in groups}):
+            for fixed, axis, want, says in (("w", "T", -1, "falls as T rises"), ("T", "w", +1, "rises with sigma_w")):
+                lines = {}
+                for (v, T, w), g in groups.items():
+                    if v == setting:
+                        c = {"T": T, "w": w}
+                        lines.setdefault(c[fixed], []).append(
+                            (c[axis], _seed_stats([res.envelope[e["id"]]["cohesion_peak"] for e in g])[0]))
+                for at, pts in sorted(lines.items()):
+                    if len(pts) < 2:
+                        continue
+                    pts.sort()
+                    steps = [want * (b[1] - a[1]) for a, b in zip(pts, pts[1:])]
+                    unit = (lambda x: f"{x:g} K") if axis == "T" else (lambda x: f"{x / 1e6:g} MPa")
+                    at_txt = f"{at / 1e6:g} MPa" if fixed == "w" else f"{at:g} K"
+                    change = want * (pts[-1][1] - pts[0][1])
+                    word = ("agrees" if all(x > 0 for x in steps) else "partly" if change > 0 else "does not")
+                    if half is not None and abs(pts[-1][1] - pts[0][1]) <= 2 * half:
+                        word += ", within the seed scatter"
+                    rows.append(f"| peak c {says} (at {at_txt}{', ' + setting if self.multi else ''}) | " +
+                                ", ".join(f"{unit(x)}: {c / 1e3:.0f}" for x, c in pts) + f" | {word} |")
+        if not rows:
+            return
+        self.p("| the source's premise (bonds weaken as T rises, strengthen with sigma_w) | peak c (kPa), seed means | "
+               "verdict |", "|---|---|---|", *rows, "",
+               "Within the seed scatter: the change from end to end is at most twice the largest half range of "
+               f"peak c over the seeds ({_num(half, '.0f', 1e-3)} kPa); such a trend is not shown by these runs.", "")
 
     def failure_modes(self):
         plan, res = self.plan, self.res
