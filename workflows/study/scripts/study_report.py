@@ -601,74 +601,7 @@ class Writer:
             return f"{word} ({n} of {len(known)})"
 
         if rids:
-            ms = {r: section10_measures(read_history(os.path.join(plan.runs[r]["dir"], "history.csv")),
-                                        res.summary[r], res.bands.get(r)) for r in rids}
-
-            def pct(x, d=1):
-                return _num(x, f".{d}f", 100)
-
-            def criteria(r):
-                avg = res.bands.get(r, {}).get("results", {}).get("E", {}).get("since_O", {}).get("average", {})
-                found = [v for k, v in avg.items() if re.fullmatch(r"band_\d+", k)]
-                b = max(found, key=lambda x: x.get("criteria", 0), default=None)
-                return (b.get("criteria", 0), b.get("criteria_names", "")) if b else (0, "")
-
-            def row(says, how, cells, flags, yes="agrees", no="does not"):
-                self.p(f"| {says} | {how} | " + " | ".join(cells) + f" | {verdict(flags, yes, no)} |")
-
-            def flag(ok, *xs):
-                return None if any(x is None or (isinstance(x, float) and math.isnan(x)) for x in xs) else bool(ok)
-
-            self.p("| the source (spec section 10) | measured as | " + " | ".join(_label(plan.runs[r]) for r in rids) +
-                   " | verdict |", "|---|---|" + "---|" * len(rids) + "---|")
-            m = [ms[r] for r in rids]
-            row("a peak followed by strain softening", "1 - residual q / peak q (softening: above 10 %)",
-                [pct(x["softening"], 0) + " %" for x in m],
-                [flag(x["softening"] is not None and x["softening"] > 0.10, x["softening"]) for x in m])
-            row("with dilatancy", "eps_v at the peak minus at the end (dilated after the peak: above 0)",
-                [pct(x["dilation_after_peak"], 2) + " %" for x in m],
-                [flag(x["dilation_after_peak"] is not None and x["dilation_after_peak"] > 0, x["dilation_after_peak"])
-                 for x in m])
-            row("dilatancy concentrated in the band; its void ratio jumps after the peak, outside nearly flat",
-                "void-ratio change in the circles inside / outside the band of E, from O (concentrated: inside "
-                "above twice outside)",
-                [f"{_num(x['void_in'], '+.3f')} / {_num(x['void_out'], '+.3f')}" for x in m],
-                [flag(x["void_in"] is not None and x["void_in"] > 2 * abs(x["void_out"]), x["void_in"], x["void_out"])
-                 for x in m])
-            row("little bond breakage before initial yield (A)", "bonds broken by A, and A's axial strain (little: below 5 %)",
-                [pct(x["broken_at_A"]) + f" % at {pct(x['eps_A'], 2)} %" for x in m],
-                [flag(x["broken_at_A"] is not None and x["broken_at_A"] < 0.05, x["broken_at_A"]) for x in m])
-            row("dN/d eps_a largest just before the peak q",
-                "axial strain of the largest rate / of the peak (%; just before: at most 0.2 % of strain before it, "
-                "not after)",
-                [f"{pct(x['rate_peak_eps'], 2)} / {pct(x['peak_eps'], 2)}" for x in m],
-                [flag(x["rate_peak_eps"] is not None and x["peak_eps"] is not None and
-                      -0.002 <= x["rate_peak_eps"] - x["peak_eps"] <= 0.0002, x["rate_peak_eps"], x["peak_eps"])
-                 for x in m])
-            row("and follows the shape of the stress-strain curve",
-                "correlation of dN/d eps_a with q over the test (follows: above 0.5)",
-                [_num(x["rate_q_correlation"], ".2f") for x in m],
-                [flag(x["rate_q_correlation"] is not None and x["rate_q_correlation"] > 0.5, x["rate_q_correlation"])
-                 for x in m])
-            row("then a distinct band holds the great majority of the later breakage",
-                "bonds broken since B inside the bands of E / the share of E's discs those bands hold, and their "
-                "ratio (majority: above 50 %)",
-                [f"{pct(x['in_band'], 0)} / {pct(x['band_discs'], 0)} %" +
-                 (f" (x{x['in_band'] / x['band_discs']:.1f})" if x["in_band"] is not None and x["band_discs"] else "")
-                 for x in m],
-                [flag(x["in_band"] is not None and x["in_band"] > 0.5, x["in_band"]) for x in m])
-            row("force chains, stress rotation, velocity and APR localise in the same band",
-                "criteria (of deformation, stress, bond breakage, APR) that found the band of E, since O",
-                [f"{c} ({n})" if c else "none" for c, n in (criteria(r) for r in rids)],
-                [criteria(r)[0] >= 3 if r in res.bands else None for r in rids])
-            row("the pure rotation value keeps growing in the band, outside nearly flat",
-                "Omega at E in the circles inside / outside the band (rad; inside above twice outside)",
-                [f"{_num(x['omega_in'], '+.3f')} / {_num(x['omega_out'], '+.3f')}" for x in m],
-                [flag(x["omega_in"] is not None and abs(x["omega_in"]) > 2 * abs(x["omega_out"]), x["omega_in"],
-                      x["omega_out"]) for x in m])
-            self.p(f"| at the peak a criss-cross pattern of breakage | not measured by a number: the breakage "
-                   f"pictures (above) are at {', '.join(plan.band_states)}, after the peak | " +
-                   " | ".join("-" for _ in rids) + " | not measured |", "")
+            self.section10_runs(rids, verdict)
         if groups:
             self.p("| condition (seeds) | peak c (kPa): of the order of 1 MPa | residual c (kPa): none (below 100) | "
                    "peak phi below residual phi (deg) |", "|---|---|---|---|")
@@ -692,6 +625,94 @@ class Writer:
                    "Of the order of 1 MPa: 0.3-3 MPa. Where one seed's value differs from another's by more than "
                    "the two conditions differ, the verdict is the mean's, not a result (see the seed scatter).", "")
             self.trends(groups)
+
+    def section10_runs(self, rids, verdict):
+        """The single-test points of spec section 10: a column per band case, the verdict over them,
+        and how many of the study's other bonded runs at the band cases' sigma_3 meet each point."""
+        plan, res = self.plan, self.res
+        s3 = {plan.runs[r]["s3"] for r in rids}
+        others = [r for r, x in plan.runs.items() if r in res.summary and r not in rids and x["s3"] in s3
+                  and res.summary[r].get("bonds_initial")]
+
+        def measures(r):
+            return section10_measures(read_history(os.path.join(plan.runs[r]["dir"], "history.csv")),
+                                      res.summary[r], res.bands.get(r))
+
+        ms = {r: measures(r) for r in rids + others}
+
+        def pct(x, d=1):
+            return _num(x, f".{d}f", 100)
+
+        def known(*xs):
+            return all(x is not None and not (isinstance(x, float) and math.isnan(x)) for x in xs)
+
+        def criteria(r):
+            avg = res.bands.get(r, {}).get("results", {}).get("E", {}).get("since_O", {}).get("average", {})
+            found = [v for k, v in avg.items() if re.fullmatch(r"band_\d+", k)]
+            b = max(found, key=lambda x: x.get("criteria", 0), default=None)
+            return (b.get("criteria", 0), b.get("criteria_names", "")) if b else (0, "")
+
+        def ratio(x):
+            return f" (x{x['in_band'] / x['band_discs']:.1f})" if known(x["in_band"]) and x["band_discs"] else ""
+
+        # (the source says, measured as (threshold), the cell of one run, does the run meet it: True/False/None)
+        rows = [
+            ("a peak followed by strain softening", "1 - residual q / peak q (softening: above 10 %)",
+             lambda x, r: pct(x["softening"], 0) + " %",
+             lambda x, r: x["softening"] > 0.10 if known(x["softening"]) else None),
+            ("with dilatancy", "eps_v at the peak minus at the end (dilated after the peak: above 0)",
+             lambda x, r: pct(x["dilation_after_peak"], 2) + " %",
+             lambda x, r: x["dilation_after_peak"] > 0 if known(x["dilation_after_peak"]) else None),
+            ("dilatancy concentrated in the band; its void ratio jumps after the peak, outside nearly flat",
+             "void-ratio change in the circles inside / outside the band of E, from O (concentrated: inside above "
+             "twice outside)",
+             lambda x, r: f"{_num(x['void_in'], '+.3f')} / {_num(x['void_out'], '+.3f')}",
+             lambda x, r: x["void_in"] > 2 * abs(x["void_out"]) if known(x["void_in"], x["void_out"]) else None),
+            ("little bond breakage before initial yield (A)",
+             "bonds broken by A, and A's axial strain (little: below 5 %)",
+             lambda x, r: pct(x["broken_at_A"]) + f" % at {pct(x['eps_A'], 2)} %",
+             lambda x, r: x["broken_at_A"] < 0.05 if known(x["broken_at_A"]) else None),
+            ("dN/d eps_a largest just before the peak q",
+             "axial strain of the largest rate / of the peak (%; just before: at most 0.2 % of strain before it, "
+             "not after)",
+             lambda x, r: f"{pct(x['rate_peak_eps'], 2)} / {pct(x['peak_eps'], 2)}",
+             lambda x, r: (-0.002 <= x["rate_peak_eps"] - x["peak_eps"] <= 0.0002
+                           if known(x["rate_peak_eps"], x["peak_eps"]) else None)),
+            ("and follows the shape of the stress-strain curve",
+             "correlation of dN/d eps_a with q over the test (follows: above 0.5)",
+             lambda x, r: _num(x["rate_q_correlation"], ".2f"),
+             lambda x, r: x["rate_q_correlation"] > 0.5 if known(x["rate_q_correlation"]) else None),
+            ("then a distinct band holds the great majority of the later breakage",
+             "bonds broken since B inside the bands of E / the share of E's discs those bands hold, and their "
+             "ratio (majority: above 50 %)",
+             lambda x, r: f"{pct(x['in_band'], 0)} / {pct(x['band_discs'], 0)} %" + ratio(x),
+             lambda x, r: x["in_band"] > 0.5 if known(x["in_band"]) else None),
+            ("force chains, stress rotation, velocity and APR localise in the same band",
+             "criteria (of deformation, stress, bond breakage, APR) that found the band of E, since O (same band: "
+             "at least 3)",
+             lambda x, r: (lambda c: f"{c[0]} ({c[1]})" if c[0] else "none")(criteria(r)),
+             lambda x, r: criteria(r)[0] >= 3 if r in res.bands else None),
+            ("the pure rotation value keeps growing in the band, outside nearly flat",
+             "Omega at E in the circles inside / outside the band (rad; inside above twice outside)",
+             lambda x, r: f"{_num(x['omega_in'], '+.3f')} / {_num(x['omega_out'], '+.3f')}",
+             lambda x, r: abs(x["omega_in"]) > 2 * abs(x["omega_out"]) if known(x["omega_in"], x["omega_out"]) else None),
+        ]
+        sizes = ", ".join(f"{n:,}" for n in sorted({plan.runs[r]["particles"] for r in others}))
+        other_head = f" | the other bonded runs at {', '.join(f'{x / 1e3:g}' for x in sorted(s3))} kPa ({sizes} discs)" \
+            if others else ""
+        self.p("| the source (spec section 10) | measured as | " + " | ".join(_label(plan.runs[r]) for r in rids) +
+               " | verdict (the band cases)" + other_head + " |",
+               "|---|---|" + "---|" * len(rids) + "---|" + ("---|" if others else ""))
+        for says, how, cell, ok in rows:
+            flags = [ok(ms[r], r) for r in rids]
+            line = f"| {says} | {how} | " + " | ".join(cell(ms[r], r) for r in rids) + f" | {verdict(flags)} |"
+            if others:
+                of = [f for f in (ok(ms[r], r) for r in others) if f is not None]
+                line += f" {sum(of)} of {len(of)} meet it |" if of else " not measured |"
+            self.p(line)
+        self.p(f"| at the peak a criss-cross pattern of breakage | not measured by a number: the breakage pictures "
+               f"(above) are at {', '.join(plan.band_states)}, after the peak | " + " | ".join("-" for _ in rids) +
+               " | not measured |" + (" - |" if others else ""), "")
 
     def trends(self, groups):
         """The source's premise (spec section 5): the bonds weaken as T rises and as sigma_w falls, so
