@@ -652,6 +652,9 @@ class Writer:
             b = max(found, key=lambda x: x.get("criteria", 0), default=None)
             return (b.get("criteria", 0), b.get("criteria_names", "")) if b else (0, "")
 
+        def a_after_peak(x):
+            return known(x["eps_A"], x["peak_eps"]) and x["eps_A"] > x["peak_eps"]
+
         def ratio(x):
             return f" (x{x['in_band'] / x['band_discs']:.1f})" if known(x["in_band"]) and x["band_discs"] else ""
 
@@ -669,9 +672,11 @@ class Writer:
              lambda x, r: f"{_num(x['void_in'], '+.3f')} / {_num(x['void_out'], '+.3f')}",
              lambda x, r: x["void_in"] > 2 * abs(x["void_out"]) if known(x["void_in"], x["void_out"]) else None),
             ("little bond breakage before initial yield (A)",
-             "bonds broken by A, and A's axial strain (little: below 5 %)",
-             lambda x, r: pct(x["broken_at_A"]) + f" % at {pct(x['eps_A'], 2)} %",
-             lambda x, r: x["broken_at_A"] < 0.05 if known(x["broken_at_A"]) else None),
+             "bonds broken by A, and A's axial strain (little: below 5 %; A after the peak is not resolved: the "
+             "protocol looks for A only past its first 5 history rows)",
+             lambda x, r: pct(x["broken_at_A"]) + f" % at {pct(x['eps_A'], 2)} %" +
+             (" (after the peak: not resolved)" if a_after_peak(x) else ""),
+             lambda x, r: x["broken_at_A"] < 0.05 if known(x["broken_at_A"]) and not a_after_peak(x) else None),
             ("dN/d eps_a largest just before the peak q",
              "axial strain of the largest rate / of the peak (%; just before: at most 0.2 % of strain before it, "
              "not after)",
