@@ -355,6 +355,19 @@ class Writer:
         variants = ", ".join(f"`{v['name']}` ({' '.join(f'--{k} {x}' for k, x in v['options'].items())})"
                              for v in plan.variants)
         self.p(f"Runs: {variants}; OpenMP threads per run: {plan.threads}.", "")
+        walls = {}
+        for rid, sm in self.res.summary.items():
+            if sm.get("wall_seconds"):
+                walls.setdefault(plan.runs[rid]["particles"], []).append(sm["wall_seconds"])
+        if walls:
+            def each(w):
+                lo, hi = round(min(w) / 60), round(max(w) / 60)
+                return f"{lo}-{hi} min each" if lo != hi else f"{lo} min" + (" each" if len(w) > 1 else "")
+
+            per = "; ".join(f"{n:,} discs: {len(w)} run(s), {sum(w) / 3600:.1f} h in all, {each(w)}"
+                            for n, w in sorted(walls.items()))
+            self.p(f"Time the finished runs took (wall clock of each run, its `summary.json`, with the threads "
+                   f"its `command.txt` gives; runs side by side share the cores): {per}.", "")
         inv = os.path.join(plan.out, "invocations.txt")
         if os.path.exists(inv):
             with open(inv) as f:
