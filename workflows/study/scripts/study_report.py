@@ -36,6 +36,19 @@ def _tail(path, n=3):
     return why[:n] if why else lines[-n:]
 
 
+def _stopped(run_dir, log):
+    """A biaxial job stopped or still running, not failed: its folder holds checkpoints (a finished
+    run removes them) and its log ends without an error (the programs name theirs)."""
+    if not os.path.isdir(os.path.join(run_dir, "checkpoints")):
+        return False
+    try:
+        with open(log, errors="replace") as f:
+            end = f.read()[-4000:]
+    except OSError:
+        return False
+    return not any(w in end for w in ("invalid", "rror", "failed", "cannot", "could not", "refused", "exit code"))
+
+
 def read_history(path):
     """eps_a, q, eps_v and bonds_intact columns of a history.csv (lists), {} when unreadable."""
     try:
@@ -104,7 +117,7 @@ class Results:
             if os.path.exists(plan.outputs(rule, jid)):
                 s = "ok"
             elif os.path.exists(plan.log(rule, jid)):
-                s = "failed"
+                s = "stopped" if rule == "biaxial" and _stopped(plan.runs[jid]["dir"], plan.log(rule, jid)) else "failed"
             elif any(self.status.get(u) in ("failed", "blocked") for u in ups):
                 s = "blocked"
             else:
@@ -128,7 +141,7 @@ class Results:
         return [(r, j) for (r, j), s in self.status.items() if s == "failed"]
 
     def missing(self):
-        return [(r, j, s) for (r, j), s in self.status.items() if s in ("blocked", "not run")]
+        return [(r, j, s) for (r, j), s in self.status.items() if s in ("blocked", "not run", "stopped")]
 
     def band(self, rid, state):
         """(eps_a, band type, band count, thickness D50, inclination deg) at a state, since O."""
@@ -404,7 +417,8 @@ class Writer:
             self.p("")
         missing = self.res.missing()
         if missing:
-            shown = ", ".join(f"{r} `{j}` ({'needs a failed job' if s == 'blocked' else s})" for r, j, s in missing[:12])
+            why = {"blocked": "needs a failed job", "stopped": "stopped or running, checkpointed: rerun resumes it"}
+            shown = ", ".join(f"{r} `{j}` ({why.get(s, s)})" for r, j, s in missing[:12])
             more = f", and {len(missing) - 12} more" if len(missing) > 12 else ""
             self.p(f"Not run ({len(missing)}): {shown}{more}.", "")
 
