@@ -17,10 +17,11 @@ if(TARGET mh_properties)
             ${CMAKE_CURRENT_BINARY_DIR}/from_kept)
   set_tests_properties(study.report_from_kept_results PROPERTIES LABELS study TIMEOUT 300)
 endif()
-# What the report reads of spec section 10 from one run, on a hand-made history (Python only, quick).
+# Parts of the report on hand-made inputs: spec section 10 read off one run, stopped against failed
+# jobs (Python only, quick).
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
-  add_test(NAME study.section10_measures
-    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/scripts/section10_measures.py)
-  set_tests_properties(study.section10_measures PROPERTIES LABELS report TIMEOUT 60)
+  add_test(NAME study.report_parts
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/scripts/study_report_parts.py)
+  set_tests_properties(study.report_parts PROPERTIES LABELS report TIMEOUT 60)
 endif()

@@ -1,8 +1,10 @@
-"""What the study report reads of spec section 10 from one run (study_report.section10_measures),
-on a hand-made five-row history whose values are derived by hand below. Exit 1 on a mismatch."""
+"""Parts of the study report on hand-made inputs: what it reads of spec section 10 from one run
+(section10_measures, on a five-row history whose values are derived by hand below), and when an
+unfinished biaxial job counts as stopped rather than failed (_stopped). Exit 1 on a mismatch."""
 import math
 import os
 import sys
+import tempfile
 
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../workflows/study/scripts"))
@@ -31,7 +33,23 @@ bad = [f"{k}: {m[k]} instead of {v}" for k, v in expected.items()
 # Without localization and states, those measures are missing, not zero.
 m2 = study_report.section10_measures(history, {k: v for k, v in summary.items() if k != "states"}, None)
 bad += [f"{k} without data: {m2[k]}" for k in ("broken_at_A", "in_band", "void_in", "omega_out") if m2[k] is not None]
+# Stopped: checkpoints in the run folder and a log that ends in progress lines; failed: no
+# checkpoints (a refused start) or a log that names an error.
+with tempfile.TemporaryDirectory() as d:
+    run, log = os.path.join(d, "run"), os.path.join(d, "run.log")
+    with open(log, "w") as f:
+        f.write("[shear] eps_a   8.80 %  q   1143.2 kPa  eps_v  -0.59 %  broken  10556\n")
+    no_checkpoints = study_report._stopped(run, log)
+    os.makedirs(os.path.join(run, "checkpoints"))
+    progress = study_report._stopped(run, log)
+    with open(log, "a") as f:
+        f.write("biaxial: invalid --confining 0 (allowed: > 0)\n")
+    named_error = study_report._stopped(run, log)
+bad += [f"_stopped: {what} gave {got}" for what, got, want in
+        (("no checkpoints", no_checkpoints, False), ("checkpoints and progress", progress, True),
+         ("an error in the log", named_error, False)) if got != want]
+checks = len(expected) + 4 + 3
 for b in bad:
-    print("section10_measures:", b)
-print(f"section10_measures: {len(expected) + 4 - len(bad)} of {len(expected) + 4} checks passed")
+    print("study_report_parts:", b)
+print(f"study_report_parts: {checks - len(bad)} of {checks} checks passed")
 sys.exit(1 if bad else 0)
