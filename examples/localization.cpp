@@ -553,21 +553,21 @@ state_results analyse_states(const options& opt, const saved_run& run, double ra
 /// Spec section 10: the breakage after the peak concentrates in the band. Share of the bonds
 /// broken since B that lie inside the bands of each later state (deformation, APR if none), and
 /// the share of that state's discs the bands hold: breakage concentrates where the first exceeds
-/// the second.
-mhbs::io::json_object breakage_since_b(const std::string& in, const std::vector<state_info>& states,
-                                       const bands_per_state& band_since_o) {
+/// the second. From the states read once (read_states).
+mhbs::io::json_object breakage_since_b(const saved_run& run, const bands_per_state& band_since_o) {
     mhbs::io::json_object share_json;
-    if (std::none_of(states.begin(), states.end(), [](const auto& st) { return st.name == 'B'; })) return share_json;
-    bool have_b = false;
-    const auto at_b = m::read_broken_bonds(in, 'B', &have_b);
+    const auto& states = run.states;
+    if (std::none_of(states.begin(), states.end(), [](const auto& st) { return st.name == 'B'; }) ||
+        !run.bonds_ok.at('B'))
+        return share_json;
+    const auto& at_b = run.bonds.at('B');
     for (const auto& st : states) {
-        if (st.name == 'O' || st.name == 'A' || st.name == 'B' || !band_since_o.count(st.name) || !have_b) continue;
-        bool have_s = false;
-        const auto at_s = m::read_broken_bonds(in, st.name, &have_s);
-        if (!have_s || at_s.size() < at_b.size()) continue;
+        if (st.name == 'O' || st.name == 'A' || st.name == 'B' || !band_since_o.count(st.name)) continue;
+        const auto& at_s = run.bonds.at(st.name);
+        if (!run.bonds_ok.at(st.name) || at_s.size() < at_b.size()) continue;
         const auto& bands = band_since_o.at(st.name);
         const auto share = m::breakage_inside_bands(at_s, at_b.size(), bands);
-        const auto discs = m::read_disc_state(in, st.name);
+        const auto& discs = run.disc.at(st.name);
         const auto held = m::points_inside_bands(discs.x, discs.y, bands);
         fmt::print("bonds broken from B to {}: {} of {} inside the band(s) of {} ({:.1f} %; the bands hold {:.1f} % of the discs)\n",
                    st.name, share.inside, share.total, st.name, 100 * share.fraction(), 100 * held.fraction());
@@ -753,7 +753,7 @@ int main(int argc, char** argv) {
 
         output_folder folder{opt->out, opt->png};
         const auto results = analyse_states(*opt, run, radius, folder);
-        const auto breakage_share = breakage_since_b(opt->in, run.states, results.band_since_o);
+        const auto breakage_share = breakage_since_b(run, results.band_since_o);
         const auto evolution = evolution_in_and_out(*opt, run, results.band_since_o, folder);
         write_bands_json(*opt, run, radius, notes, results.by_state, evolution, breakage_share);
         fmt::print("results in {}/ (bands.json, {} files of fields and pictures{})\n", opt->out, folder.files.size(),
