@@ -6,6 +6,7 @@ with its log, and the figures show what exists. Also writes failed.txt (one fail
 rule, id, log) into the study's folder.
 """
 import csv
+import functools
 import glob
 import json
 import math
@@ -24,6 +25,10 @@ def _load(path):
         return json.load(f)
 
 
+# What the programs' error messages contain (they prefix them with their name); progress lines do not.
+ERROR_WORDS = ("invalid", "rror", "failed", "cannot", "could not", "refused")
+
+
 def _tail(path, n=3):
     """The lines of a log that say why it failed (the programs prefix them with their name), else its end."""
     try:
@@ -31,8 +36,7 @@ def _tail(path, n=3):
             lines = [ln.rstrip() for ln in f.read().replace("\r", "\n").split("\n") if ln.strip()]
     except OSError:
         return []
-    words = ("invalid", "rror", "failed", "cannot", "could not", "refused")
-    why = [ln for ln in lines if any(w in ln for w in words)]
+    why = [ln for ln in lines if any(w in ln for w in ERROR_WORDS)]
     return why[:n] if why else lines[-n:]
 
 
@@ -46,7 +50,7 @@ def _stopped(run_dir, log):
             end = f.read()[-4000:]
     except OSError:
         return False
-    return not any(w in end for w in ("invalid", "rror", "failed", "cannot", "could not", "refused", "exit code"))
+    return not any(w in end for w in ERROR_WORDS + ("exit code",))
 
 
 def read_history(path):
@@ -143,16 +147,21 @@ class Results:
     def missing(self):
         return [(r, j, s) for (r, j), s in self.status.items() if s in ("blocked", "not run", "stopped")]
 
+    def main_band(self, rid, state):
+        """The band of the criteria's average at a state, since O, that the most criteria found (the
+        first on a tie; {} when none): the first band of the average may be one criterion's alone,
+        e.g. a breakage zone along a platen at 1 degree (280 K / 10 MPa, D)."""
+        avg = self.bands.get(rid, {}).get("results", {}).get(state, {}).get("since_O", {}).get("average", {})
+        bands = [avg[k] for k in sorted((k for k in avg if re.fullmatch(r"band_\d+", k)), key=lambda k: int(k[5:]))]
+        return max(bands, key=lambda x: x.get("criteria", 0), default={})
+
     def band(self, rid, state):
         """(eps_a, band type, band count, thickness D50, inclination deg) at a state, since O."""
         b = self.bands.get(rid, {}).get("results", {}).get(state)
         if not b:
             return None
         avg = b.get("since_O", {}).get("average", {})
-        # The band most criteria found (the first on a tie): the first band of the average may be
-        # one criterion's alone, e.g. a breakage zone along a platen at 1 degree (280 K / 10 MPa, D).
-        bands = [avg[k] for k in sorted((k for k in avg if re.fullmatch(r"band_\d+", k)), key=lambda k: int(k[5:]))]
-        b1 = max(bands, key=lambda x: x.get("criteria", 0), default={})
+        b1 = self.main_band(rid, state)
         return (b.get("eps_a"), avg.get("type"), avg.get("band_count", 0), b1.get("thickness_d50"),
                 b1.get("inclination_deg"))
 
@@ -259,6 +268,16 @@ def section10_measures(h, summary, bands):
     return m
 
 
+def _verdict(flags):
+    """'agrees (n of m)', 'partly', 'does not' over the cases that were measured (None: not)."""
+    known = [f for f in flags if f is not None]
+    if not known:
+        return "not measured"
+    n = sum(known)
+    word = "agrees" if n == len(known) else "does not" if n == 0 else "partly"
+    return f"{word} ({n} of {len(known)})"
+
+
 def _label(run):
     return f"{run['T']:g} K, {run['w'] / 1e6:g} MPa, {run['s3'] / 1e3:g} kPa"
 
@@ -308,6 +327,20 @@ class Writer:
                 groups.setdefault((self.unseeded(e["variant"]), e["T"], e["w"]), []).append(e)
         return groups
 
+    @functools.lru_cache(maxsize=None)
+    def commit_of(self, run_dir):
+        """The commit (7 characters) on the `version:` line of a run's command.txt, '' without one;
+        read once per report, as every table's line asks for it."""
+        try:
+            with open(os.path.join(run_dir, "command.txt")) as f:
+                for ln in f:
+                    if ln.startswith("version:"):
+                        return (ln.split()[1] if len(ln.split()) > 1 else "?")[:7]
+        except OSError:
+            pass
+        return ""
+
+    @functools.lru_cache(maxsize=None)
     def config_file(self):
         """The config the study was last started with (invocations.txt), relative to the repository."""
         try:
@@ -336,15 +369,9 @@ class Writer:
         loading = "; ".join(f"`{n}` ({o})" for n, o in loadings.items())
         commits = {}
         for r in runs:
-            try:
-                with open(os.path.join(r["dir"], "command.txt")) as f:
-                    for ln in f:
-                        if ln.startswith("version:"):
-                            c = ln.split()[1] if len(ln.split()) > 1 else "?"
-                            commits[c[:7]] = commits.get(c[:7], 0) + 1
-                            break
-            except OSError:
-                pass
+            c = self.commit_of(r["dir"])
+            if c:
+                commits[c] = commits.get(c, 0) + 1
         made = ", ".join(f"{c} ({n})" if len(commits) > 1 else c for c, n in commits.items()) or "-"
         cfg = self.config_file()
         cmd = f"; command: `bash scripts/study.sh {cfg}`" if cfg else ""
@@ -619,16 +646,8 @@ class Writer:
                "The band cases are single runs; the envelopes are the mean over their seeds. A verdict's "
                "threshold is ours and stated in its row; a verdict counts the cases that meet it.", "")
         self.made_by(rids + [r for g in groups.values() for e in g for r in e["runs"] if r not in rids])
-        def verdict(flags, yes="agrees", no="does not"):
-            known = [f for f in flags if f is not None]
-            if not known:
-                return "not measured"
-            n = sum(known)
-            word = yes if n == len(known) else no if n == 0 else "partly"
-            return f"{word} ({n} of {len(known)})"
-
         if rids:
-            self.section10_runs(rids, verdict)
+            self.section10_runs(rids)
         if groups:
             self.p("| condition (seeds) | peak c (kPa): of the order of 1 MPa | residual c (kPa): none (below 100) | "
                    "peak phi below residual phi (deg) |", "|---|---|---|---|")
@@ -648,12 +667,12 @@ class Writer:
                        f"{_scatter([res.envelope[e['id']]['cohesion_residual'] / 1e3 for e in g], 0)}: "
                        f"{'yes' if ok_r else 'no'} | "
                        f"{mean['phi_peak_deg']:.1f} against {mean['phi_residual_deg']:.1f}: {'yes' if ok_phi else 'no'} |")
-            self.p(f"| verdict | {verdict(flags['c'])} | {verdict(flags['r'])} | {verdict(flags['phi'])} |", "",
+            self.p(f"| verdict | {_verdict(flags['c'])} | {_verdict(flags['r'])} | {_verdict(flags['phi'])} |", "",
                    "Of the order of 1 MPa: 0.3-3 MPa. Where one seed's value differs from another's by more than "
                    "the two conditions differ, the verdict is the mean's, not a result (see the seed scatter).", "")
             self.trends(groups)
 
-    def section10_runs(self, rids, verdict):
+    def section10_runs(self, rids):
         """The single-test points of spec section 10: a column per band case, the verdict over them,
         and how many of the study's other bonded runs at the band cases' sigma_3 meet each point."""
         plan, res = self.plan, self.res
@@ -674,10 +693,8 @@ class Writer:
             return all(x is not None and not (isinstance(x, float) and math.isnan(x)) for x in xs)
 
         def criteria(r):
-            avg = res.bands.get(r, {}).get("results", {}).get("E", {}).get("since_O", {}).get("average", {})
-            found = [v for k, v in avg.items() if re.fullmatch(r"band_\d+", k)]
-            b = max(found, key=lambda x: x.get("criteria", 0), default=None)
-            return (b.get("criteria", 0), b.get("criteria_names", "")) if b else (0, "")
+            b = res.main_band(r, "E")
+            return b.get("criteria", 0), b.get("criteria_names", "")
 
         def a_after_peak(x):
             return known(x["eps_A"], x["peak_eps"]) and x["eps_A"] > x["peak_eps"]
@@ -737,7 +754,7 @@ class Writer:
                "|---|---|" + "---|" * len(rids) + "---|" + ("---|" if others else ""))
         for says, how, cell, ok in rows:
             flags = [ok(ms[r], r) for r in rids]
-            line = f"| {says} | {how} | " + " | ".join(cell(ms[r], r) for r in rids) + f" | {verdict(flags)} |"
+            line = f"| {says} | {how} | " + " | ".join(cell(ms[r], r) for r in rids) + f" | {_verdict(flags)} |"
             if others:
                 of = [f for f in (ok(ms[r], r) for r in others) if f is not None]
                 line += f" {sum(of)} of {len(of)} meet it |" if of else " not measured |"
