@@ -904,7 +904,8 @@ class Writer:
         lo, hi = max(0.0, 0.8 * min(ws)), 1.15 * max(ws)
         pressures = [lo + (hi - lo) * k / 120 for k in range(121)]
         curve = equilibrium_curve(plan, pressures)
-        names = [v["name"] for v in plan.variants]
+        # A panel per variant that has map points (a band-case or envelope-only variant would be empty).
+        names = [v["name"] for v in plan.variants if any(r["variant"] == v["name"] for r in runs)]
         fig, axes = self.plt.subplots(1, len(names), figsize=(8.4 * len(names), 4.8), squeeze=False)
         markers = {0: ("o", "white"), 1: ("s", "tab:red"), 2: ("D", "tab:blue"), 3: ("^", "tab:green")}
         for a, vname in zip(axes[0], names):
