@@ -1,8 +1,10 @@
 """Parts of the study report on hand-made inputs: what it reads of spec section 10 from one run
 (section10_measures, on a five-row history whose values are derived by hand below), and when an
-unfinished biaxial job counts as stopped rather than failed (_stopped). Exit 1 on a mismatch."""
+unfinished biaxial job counts as stopped rather than failed (_stopped), and how the commits of
+runs are named (commits_line, on this repository's history). Exit 1 on a mismatch."""
 import math
 import os
+import subprocess
 import sys
 import tempfile
 
@@ -48,7 +50,32 @@ with tempfile.TemporaryDirectory() as d:
 bad += [f"_stopped: {what} gave {got}" for what, got, want in
         (("no checkpoints", no_checkpoints, False), ("checkpoints and progress", progress, True),
          ("an error in the log", named_error, False)) if got != want]
-checks = len(expected) + 4 + 3
+# Commits of runs, one entry per program: three runs of program aaaa started on 0b071ff, 4491f05 and
+# 00234d3 (committed in the order 4491f05, 0b071ff, 00234d3, so 4491f05 is the oldest) and one run of
+# program bbbb on c922b5d read "4491f05 (3 run(s); one program, sha256 aaaaaaaa, started on 3 trees
+# from this one on), c922b5d (1 run(s))"; the first program alone reads without the counts.
+root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "../..")
+writer = study_report.Writer.__new__(study_report.Writer)
+writer.plan = type("P", (), {"root": root})()
+with tempfile.TemporaryDirectory() as d:
+    runs = []
+    for k, (commit, program) in enumerate((("0b071ff06f0c", "a" * 64), ("4491f0547299", "a" * 64),
+                                           ("00234d381d62-dirty", "a" * 64), ("c922b5d", "b" * 64))):
+        os.makedirs(os.path.join(d, str(k)))
+        with open(os.path.join(d, str(k), "command.txt"), "w") as f:
+            f.write(f"biaxial --seed 1\nversion: {commit}\nprogram: {program} biaxial\n")
+        runs.append({"dir": os.path.join(d, str(k))})
+    both = writer.commits_line(runs)
+    first = writer.commits_line(runs[:3])
+# Without those commits in git (a shallow clone) the oldest is the first in text order, 00234d3.
+known = subprocess.run(["git", "-C", root, "cat-file", "-e", "4491f05^{commit}"], capture_output=True).returncode == 0
+oldest = "4491f05" if known else "00234d3"
+want_both = (f"{oldest} (3 run(s); one program, sha256 aaaaaaaa, started on 3 trees from this one on), "
+             "c922b5d (1 run(s))")
+want_first = f"{oldest} (one program, sha256 aaaaaaaa, started on 3 trees from this one on)"
+bad += [f"commits_line: {got!r} instead of {want!r}" for got, want in ((both, want_both), (first, want_first))
+        if got != want]
+checks = len(expected) + 4 + 3 + 2
 for b in bad:
     print("study_report_parts:", b)
 print(f"study_report_parts: {checks - len(bad)} of {checks} checks passed")

@@ -341,6 +341,50 @@ class Writer:
         return ""
 
     @functools.lru_cache(maxsize=None)
+    def program_of(self, run_dir):
+        """The sha256 (8 characters) on the `program:` line of a run's command.txt, '' without one."""
+        try:
+            with open(os.path.join(run_dir, "command.txt")) as f:
+                for ln in f:
+                    if ln.startswith("program:") and len(ln.split()) > 1:
+                        return ln.split()[1][:8]
+        except OSError:
+            pass
+        return ""
+
+    def oldest_commit(self, commits):
+        """The oldest of commits by git's commit date; the first in text order without git."""
+        try:
+            r = subprocess.run(["git", "-C", self.plan.root, "log", "--no-walk=sorted", "--format=%h",
+                                "--abbrev=7", *commits], capture_output=True, text=True, check=True)
+            dated = [c[:7] for c in r.stdout.split()]
+            if dated:
+                return dated[-1]
+        except (OSError, subprocess.CalledProcessError):
+            pass
+        return sorted(commits)[0]
+
+    def commits_line(self, runs):
+        """The commits of runs, one entry per program: a run's `version:` is the tree it started on,
+        which moves with commits that leave the program alone, so runs of one program (same sha256)
+        name the oldest of their trees, the program's sha256 and how many trees they started on."""
+        by_program = {}
+        for r in runs:
+            c = self.commit_of(r["dir"])
+            if c:
+                key = self.program_of(r["dir"]) or c
+                by_program.setdefault(key, []).append(c)
+        entries = []
+        for prog, cs in by_program.items():
+            trees = sorted(set(cs))
+            first = trees[0] if len(trees) == 1 else self.oldest_commit(trees)
+            parts = [f"{len(cs)} run(s)"] if len(by_program) > 1 else []
+            if len(trees) > 1:
+                parts.append(f"one program, sha256 {prog}, started on {len(trees)} trees from this one on")
+            entries.append(f"{first} ({'; '.join(parts)})" if parts else first)
+        return ", ".join(entries) or "-"
+
+    @functools.lru_cache(maxsize=None)
     def config_file(self):
         """The config the study was last started with (invocations.txt), relative to the repository."""
         try:
@@ -367,12 +411,7 @@ class Writer:
             v = plan.variant(r["variant"])
             loadings[v["loading"]] = " ".join(f"--{k} {x}" for k, x in v["loading_options"].items())
         loading = "; ".join(f"`{n}` ({o})" for n, o in loadings.items())
-        commits = {}
-        for r in runs:
-            c = self.commit_of(r["dir"])
-            if c:
-                commits[c] = commits.get(c, 0) + 1
-        made = ", ".join(f"{c} ({n})" if len(commits) > 1 else c for c, n in commits.items()) or "-"
+        made = self.commits_line(runs)
         cfg = self.config_file()
         cmd = f"; command: `bash scripts/study.sh {cfg}`" if cfg else ""
         self.p(f"*{len(rids)} run(s): {sizes} discs, seed(s) {seeds}; loading {loading}; commit {made}{cmd}.*", "")
