@@ -328,30 +328,29 @@ class Writer:
         return groups
 
     @functools.lru_cache(maxsize=None)
-    def commit_of(self, run_dir):
-        """The commit (7 characters) on the `version:` line of a run's command.txt, '' without one;
-        read once per report, as every table's line asks for it."""
+    def stamp_of(self, run_dir):
+        """The first word after `version:` and `program:` in a run's command.txt ('?' when empty,
+        absent keys left out); read once per report, as every table's line asks for it."""
+        stamp = {}
         try:
             with open(os.path.join(run_dir, "command.txt")) as f:
                 for ln in f:
-                    if ln.startswith("version:"):
-                        return (ln.split()[1] if len(ln.split()) > 1 else "?")[:7]
+                    key, _, rest = ln.partition(":")
+                    if key in ("version", "program") and key not in stamp:
+                        stamp[key] = (rest.split() or ["?"])[0]
         except OSError:
             pass
-        return ""
+        return stamp
+
+    def commit_of(self, run_dir):
+        """The commit (7 characters) of a run's `version:` line, '' without one."""
+        return self.stamp_of(run_dir).get("version", "")[:7]
+
+    def program_of(self, run_dir):
+        """The sha256 (8 characters) of a run's `program:` line, '' without one."""
+        return self.stamp_of(run_dir).get("program", "")[:8]
 
     @functools.lru_cache(maxsize=None)
-    def program_of(self, run_dir):
-        """The sha256 (8 characters) on the `program:` line of a run's command.txt, '' without one."""
-        try:
-            with open(os.path.join(run_dir, "command.txt")) as f:
-                for ln in f:
-                    if ln.startswith("program:") and len(ln.split()) > 1:
-                        return ln.split()[1][:8]
-        except OSError:
-            pass
-        return ""
-
     def oldest_commit(self, commits):
         """The oldest of commits by git's commit date; the first in text order without git."""
         try:
@@ -377,7 +376,7 @@ class Writer:
         entries = []
         for prog, cs in by_program.items():
             trees = sorted(set(cs))
-            first = trees[0] if len(trees) == 1 else self.oldest_commit(trees)
+            first = trees[0] if len(trees) == 1 else self.oldest_commit(tuple(trees))
             parts = [f"{len(cs)} run(s)"] if len(by_program) > 1 else []
             if len(trees) > 1:
                 parts.append(f"one program, sha256 {prog}, started on {len(trees)} trees from this one on")
