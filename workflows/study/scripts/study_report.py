@@ -329,26 +329,31 @@ class Writer:
 
     @functools.lru_cache(maxsize=None)
     def stamp_of(self, run_dir):
-        """The first word after `version:` and `program:` in a run's command.txt ('?' when empty,
-        absent keys left out); read once per report, as every table's line asks for it."""
+        """The text after `version:` and `program:` (their first lines) in a run's command.txt, None
+        without the file; read once per report, as the header and every table's line ask for it."""
         stamp = {}
         try:
             with open(os.path.join(run_dir, "command.txt")) as f:
                 for ln in f:
                     key, _, rest = ln.partition(":")
                     if key in ("version", "program") and key not in stamp:
-                        stamp[key] = (rest.split() or ["?"])[0]
+                        stamp[key] = rest.strip()
         except OSError:
-            pass
+            return None
         return stamp
+
+    def _stamp_word(self, run_dir, key):
+        """The first word of a stamp line ('?' when empty), '' without the line."""
+        text = (self.stamp_of(run_dir) or {}).get(key)
+        return "" if text is None else (text.split() or ["?"])[0]
 
     def commit_of(self, run_dir):
         """The commit (7 characters) of a run's `version:` line, '' without one."""
-        return self.stamp_of(run_dir).get("version", "")[:7]
+        return self._stamp_word(run_dir, "version")[:7]
 
     def program_of(self, run_dir):
         """The sha256 (8 characters) of a run's `program:` line, '' without one."""
-        return self.stamp_of(run_dir).get("program", "")[:8]
+        return self._stamp_word(run_dir, "program")[:8]
 
     @functools.lru_cache(maxsize=None)
     def oldest_commit(self, commits):
@@ -454,13 +459,10 @@ class Writer:
                    *lines[-6:], "```", "")
         versions = {}
         for rid in plan.runs:
-            try:
-                with open(os.path.join(plan.runs[rid]["dir"], "command.txt")) as f:
-                    lines = f.read().split("\n")
-                key = " / ".join(ln for ln in lines if ln.startswith(("version:", "program:")))
+            stamp = self.stamp_of(plan.runs[rid]["dir"])
+            if stamp is not None:
+                key = " / ".join(f"{k}: {stamp[k]}" for k in ("version", "program") if k in stamp)
                 versions[key] = versions.get(key, 0) + 1
-            except OSError:
-                pass
         if versions:
             self.p("Programs that made the runs (each run's `command.txt` has its exact command):", "")
             for k, n in versions.items():
