@@ -1,7 +1,8 @@
 """Parts of the study report on hand-made inputs: what it reads of spec section 10 from one run
 (section10_measures, on a five-row history whose values are derived by hand below), and when an
-unfinished biaxial job counts as stopped rather than failed (_stopped), and how the commits of
-runs are named (commits_line, on this repository's history). Exit 1 on a mismatch."""
+unfinished biaxial job counts as stopped rather than failed (_stopped), how the commits of
+runs are named (commits_line, on this repository's history), and when band types agree
+(type_agreement). Exit 1 on a mismatch."""
 import math
 import os
 import subprocess
@@ -75,7 +76,13 @@ want_both = (f"{oldest} (3 run(s); one program, sha256 aaaaaaaa, started on 3 tr
 want_first = f"{oldest} (one program, sha256 aaaaaaaa, started on 3 trees from this one on)"
 bad += [f"commits_line: {got!r} instead of {want!r}" for got, want in ((both, want_both), (first, want_first))
         if got != want]
-checks = len(expected) + 4 + 3 + 2
+# Band types of a condition on other seeds: a condition with one known type says nothing (its
+# other run has no band type), equal types agree, unequal ones differ; the order is the input's.
+agree, differ = study_report.type_agreement({"a": [("seed 1", 2), ("seed 2", 2)], "b": [("seed 1", 3), ("seed 2", None)],
+                                             "c": [("seed 1", 2), ("seed 2", 3)], "d": [("seed 1", 1)]})
+want = ([("a", [("seed 1", 2), ("seed 2", 2)])], [("c", [("seed 1", 2), ("seed 2", 3)])])
+bad += [f"type_agreement: {(agree, differ)} instead of {want}"] if (agree, differ) != want else []
+checks = len(expected) + 4 + 3 + 2 + 1
 for b in bad:
     print("study_report_parts:", b)
 print(f"study_report_parts: {checks - len(bad)} of {checks} checks passed")

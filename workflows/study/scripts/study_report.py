@@ -278,6 +278,18 @@ def _verdict(flags):
     return f"{word} ({n} of {len(known)})"
 
 
+def type_agreement(groups):
+    """Band types of one condition on other specimens or sizes. `groups` maps a condition to its
+    [(what, type)], type None where no band type was found; a condition with fewer than two types
+    says nothing. Returns (agree, differ), each [(condition, [(what, type)])] in `groups`' order."""
+    agree, differ = [], []
+    for cond, pairs in groups.items():
+        known = [(w, t) for w, t in pairs if t is not None]
+        if len(known) > 1:
+            (agree if len({t for _, t in known}) == 1 else differ).append((cond, known))
+    return agree, differ
+
+
 def _label(run):
     return f"{run['T']:g} K, {run['w'] / 1e6:g} MPa, {run['s3'] / 1e3:g} kPa"
 
@@ -1010,6 +1022,39 @@ class Writer:
                      "beyond the line, so such a run is the host sand's response and the same at every "
                      "(T, sigma_w) of the same specimen.")
         self.p("", note, "")
+        self.type_is_the_conditions(s3)
+
+    def type_is_the_conditions(self, s3):
+        """Whether a band type belongs to its (T, sigma_w): the same condition on another seed (same
+        size and setting) and at another size (same seed and setting), at the map's sigma_3'."""
+        plan, res = self.plan, self.res
+        by_seed, by_size = {}, {}
+        for r in plan.runs.values():
+            if r["s3"] != s3 or r["id"] not in res.summary:
+                continue
+            t = res.band_type(r["id"])[0]
+            setting = r["variant"].split("-", 2)[2]
+            by_seed.setdefault((setting, r["particles"], r["T"], r["w"]), []).append((f"seed {r['seed']}", t))
+            by_size.setdefault((setting, r["seed"], r["T"], r["w"]), []).append((f"{r['particles']:,} discs", t))
+        lines = []
+        for name, groups, same in (("seeds", by_seed, "size and setting"), ("sizes", by_size, "seed and setting")):
+            agree, differ = type_agreement(dict(sorted(groups.items(), key=lambda kv: kv[0][2:])))
+            if not agree and not differ:
+                continue
+            settings = {k[0] for k, _ in agree + differ}
+
+            def each(items):
+                return "; ".join(f"{k[2]:g} K / {k[3] / 1e6:g} MPa" + (f" ({k[0]})" if len(settings) > 1 else "")
+                                 + (f" at {k[1]:,} discs" if name == "seeds" else "") + ": "
+                                 + ", ".join(f"{what}: type {t}" for what, t in known) for k, known in items)
+            lines.append(f"across {name} (same {same}): the same type at {len(agree)} of {len(agree) + len(differ)} "
+                         f"conditions" + (f" ({each(agree)})" if agree else "")
+                         + (f", another at {len(differ)} ({each(differ)})" if differ else ""))
+        if lines:
+            self.p(f"**Is a band type the condition's?** At sigma_3' = {s3 / 1e3:g} kPa, state {plan.band_state} or "
+                   "the latest analysed, " + "; ".join(lines) + ". A difference between two map points says "
+                   "something about (T, sigma_w) only where neither point's type changes with the seed or the size.",
+                   "")
 
     def runs_table(self):
         plan, res = self.plan, self.res
