@@ -1,8 +1,8 @@
 """Parts of the study report on hand-made inputs: what it reads of spec section 10 from one run
 (section10_measures, on a five-row history whose values are derived by hand below), and when an
 unfinished biaxial job counts as stopped rather than failed (_stopped), how the commits of
-runs are named (commits_line, on this repository's history), and when band types agree
-(type_agreement). Exit 1 on a mismatch."""
+runs are named (commits_line, on this repository's history), when band types agree
+(type_agreement), and the band map's notes on the two phase policies. Exit 1 on a mismatch."""
 import math
 import os
 import subprocess
@@ -82,7 +82,27 @@ agree, differ = study_report.type_agreement({"a": [("seed 1", 2), ("seed 2", 2)]
                                              "c": [("seed 1", 2), ("seed 2", 3)], "d": [("seed 1", 1)]})
 want = ([("a", [("seed 1", 2), ("seed 2", 2)])], [("c", [("seed 1", 2), ("seed 2", 3)])])
 bad += [f"type_agreement: {(agree, differ)} instead of {want}"] if (agree, differ) != want else []
-checks = len(expected) + 4 + 3 + 2 + 1
+# The map's policy notes. Paper policy: the point 7 K beyond the line is set beside the stable
+# point as far inside (-5 K, not -1 K). Signed policy: two runs beyond the line with equal summaries
+# are one response; unequal ones are flagged.
+def run(rid, T, phase):
+    return {"id": rid, "variant": "v", "T": T, "w": 5e6, "args": ["--phase", phase]}
+writer.res = type("R", (), {"summary": {
+    "far": {"hydrate_L": 0.0288, "peak_q": 2.508e6}, "in5": {"hydrate_L": 0.0206, "peak_q": 2.405e6},
+    "in1": {"hydrate_L": 0.004, "peak_q": 2.0e6},
+    "s1": {"bonds_initial": 0, "peak_q": 1.2117e6, "residual_q": 9e5, "steps": 10},
+    "s2": {"bonds_initial": 0, "peak_q": 1.2117e6, "residual_q": 9e5, "steps": 10},
+    "s3": {"bonds_initial": 0, "peak_q": 1.3e6, "residual_q": 9e5, "steps": 10}}})()
+paper = [run("far", 286, "paper"), run("in5", 274, "paper"), run("in1", 278, "paper")]
+mirror = writer.paper_mirror(paper, {"far": 7.0, "in5": -5.0, "in1": -1.0})
+want_pair = ("286 K / 5 MPa (+7.0 K): L 0.0288, peak q 2508 kPa against 274 K / 5 MPa (-5.0 K): L 0.0206, "
+             "peak q 2405 kPa.")
+bad += [f"paper_mirror: {mirror!r} lacks {want_pair!r}"] if want_pair not in mirror else []
+same = writer.signed_sameness([run("s1", 283, "signed"), run("s2", 286, "signed")], {"s1": 1.2, "s2": 4.2})
+other = writer.signed_sameness([run("s1", 283, "signed"), run("s3", 286, "signed")], {"s1": 1.2, "s3": 4.2})
+bad += [f"signed_sameness: {got!r} lacks {want!r}" for got, want in
+        ((same, "have the same peak q (1211.7 kPa)"), (other, "differ")) if want not in got]
+checks = len(expected) + 4 + 3 + 2 + 1 + 1 + 2
 for b in bad:
     print("study_report_parts:", b)
 print(f"study_report_parts: {checks - len(bad)} of {checks} checks passed")

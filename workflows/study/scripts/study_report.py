@@ -999,30 +999,82 @@ class Writer:
             self.p("(The equilibrium line is missing: `mh_properties` was not found next to the other programs.)", "")
         policy_col = self.multi
         self.p("| T (K) | sigma_w (MPa) | T - T_eq (K) |" + (" variant |" if policy_col else "")
-               + " band type | at state | bands | peak q (kPa) | run |",
-               "|---|---|---|" + ("---|" if policy_col else "") + "---|---|---|---|---|")
+               + " phase distance L | bonds | band type | at state | bands | peak q (kPa) | run |",
+               "|---|---|---|" + ("---|" if policy_col else "") + "---|---|---|---|---|---|---|")
+        margins = {}
         for r in sorted(runs, key=lambda r: (r["variant"], r["w"], r["T"])):
             t, st = res.band_type(r["id"])
             b = res.band(r["id"], st) if st else None
             s = res.summary.get(r["id"])
-            mg = margin(plan, r["T"], r["w"]) if 200 <= r["T"] <= 330 else None
+            mg = margins[r["id"]] = margin(plan, r["T"], r["w"]) if 200 <= r["T"] <= 330 else None
             status = res.status[("biaxial", r["id"])]
             if status == "ok" and t is None:
                 status = f"localization {res.status[('localization', r['id'])]}"
             self.p(f"| {r['T']:g} | {r['w'] / 1e6:g} | {_num(mg, '+.2f')} |"
                    + (f" `{r['variant']}` |" if policy_col else "")
+                   + f" {_num(s.get('hydrate_L') if s else None, '.4f')} | {s['bonds_initial'] if s else '-'} |"
                    + f" {BAND_TYPES.get(t, '-') if t is not None else '-'} "
                    f"| {st or '-'} | {b[2] if b else '-'} | {_num(s['peak_q'] if s else None, '.1f', 1e-3)} "
                    f"| {'ok' if t is not None else status} |")
         note = ("T - T_eq > 0: beyond equilibrium; under the `paper` phase policy the bonds there still carry "
-                "load (docs/hydrate.md).")
+                "load (docs/hydrate.md).") + self.paper_mirror(runs, margins)
         if any(v.get("map_only") for v in plan.variants):
             note += (" The map-only variants (" + ", ".join(f"`{v['name']}`" for v in plan.variants if v.get("map_only"))
                      + ") run those points again under another policy; under `--phase signed` no bond forms "
                      "beyond the line, so such a run is the host sand's response and the same at every "
                      "(T, sigma_w) of the same specimen.")
+            note += self.signed_sameness(runs, margins)
         self.p("", note, "")
         self.type_is_the_conditions(s3)
+
+    @staticmethod
+    def phase_of(r):
+        a = r["args"]
+        return a[a.index("--phase") + 1] if "--phase" in a else "paper"
+
+    def paper_mirror(self, runs, margins):
+        """Under `paper` L = |v| beyond the line: it grows again with the distance from it, so a point
+        far beyond gets bonds like a point well inside. Said with the runs' own L and peak q."""
+        res = self.res
+        done = [r for r in runs if r["id"] in res.summary and self.phase_of(r) == "paper"
+                and margins.get(r["id"]) is not None and res.summary[r["id"]].get("hydrate_L") is not None]
+        beyond = [r for r in done if margins[r["id"]] > 0]
+        if not beyond:
+            return ""
+
+        def say(r):
+            sm = res.summary[r["id"]]
+            return (f"{r['T']:g} K / {r['w'] / 1e6:g} MPa ({margins[r['id']]:+.1f} K): L {sm['hydrate_L']:.4f}, "
+                    f"peak q {sm['peak_q'] / 1e3:.0f} kPa")
+        pairs = []
+        for r in sorted(beyond, key=lambda r: (r["w"], r["T"])):
+            inside = [x for x in done if x["variant"] == r["variant"] and x["w"] == r["w"] and margins[x["id"]] < 0]
+            if inside:  # the stable point as far inside as this one is beyond
+                twin = min(inside, key=lambda x: abs(abs(margins[x["id"]]) - margins[r["id"]]))
+                pairs.append(say(r) + " against " + say(twin))
+        if not pairs:
+            return ""
+        return (" There L = |v| (Eq. 11's distance with its sign dropped), so it grows again with the distance "
+                "beyond the line and the bonds with it: " + "; ".join(pairs) + ". Right of the line the "
+                "`paper` map mirrors the stable side; it reproduces the source's bonded 283 K / 10 MPa, not "
+                "dissociating hydrate.")
+
+    def signed_sameness(self, runs, margins):
+        """The claim that signed runs beyond the line are one response, checked on their peak q."""
+        res = self.res
+        groups = {}
+        for r in runs:
+            if (r["id"] in res.summary and self.phase_of(r) == "signed" and (margins.get(r["id"]) or 0) > 0
+                    and res.summary[r["id"]]["bonds_initial"] == 0):
+                groups.setdefault(r["variant"], []).append(res.summary[r["id"]])
+        said = []
+        for v, sm in groups.items():
+            if len(sm) > 1:
+                same = len({(x["peak_q"], x["residual_q"], x["steps"]) for x in sm}) == 1
+                said.append(f"its {len(sm)} runs beyond the line" + (f" in `{v}`" if len(groups) > 1 else "")
+                            + (f" have the same peak q ({sm[0]['peak_q'] / 1e3:.1f} kPa), residual q and step count, "
+                               "to the last digit" if same else " differ (not one response: a bug)"))
+        return (" Measured: " + "; ".join(said) + ".") if said else ""
 
     def type_is_the_conditions(self, s3):
         """Whether a band type belongs to its (T, sigma_w): the same condition on another seed (same
@@ -1046,7 +1098,8 @@ class Writer:
             def each(items):
                 return "; ".join(f"{k[2]:g} K / {k[3] / 1e6:g} MPa" + (f" ({k[0]})" if len(settings) > 1 else "")
                                  + (f" at {k[1]:,} discs" if name == "seeds" else "") + ": "
-                                 + ", ".join(f"{what}: type {t}" for what, t in known) for k, known in items)
+                                 + "types " + ", ".join(str(t) for _, t in known) + " (" + ", ".join(w for w, _ in known) + ")"
+                                 for k, known in items)
             lines.append(f"across {name} (same {same}): the same type at {len(agree)} of {len(agree) + len(differ)} "
                          f"conditions" + (f" ({each(agree)})" if agree else "")
                          + (f", another at {len(differ)} ({each(differ)})" if differ else ""))
