@@ -1054,7 +1054,7 @@ class Writer:
                 pairs.append(say(r) + " against " + say(twin))
         if not pairs:
             return ""
-        return (" There L = |v| (Eq. 11's distance with its sign dropped), so it grows again with the distance "
+        return (" There L = |v| (the phase distance of spec section 5 with its sign dropped), so it grows again with the distance "
                 "beyond the line and the bonds with it: " + "; ".join(pairs) + ". Right of the line the "
                 "`paper` map mirrors the stable side; it reproduces the source's bonded 283 K / 10 MPa, not "
                 "dissociating hydrate.")
