@@ -86,7 +86,8 @@ bad += [f"type_agreement: {(agree, differ)} instead of {want}"] if (agree, diffe
 # point as far inside (-5 K, not -1 K). Signed policy: two runs beyond the line with equal summaries
 # are one response; unequal ones are flagged.
 def run(rid, T, phase):
-    return {"id": rid, "variant": "v", "T": T, "w": 5e6, "args": ["--phase", phase]}
+    return {"id": rid, "variant": phase, "T": T, "w": 5e6}
+writer.plan.variant = lambda name: {"options": {"phase": name}}
 writer.res = type("R", (), {"summary": {
     "far": {"hydrate_L": 0.0288, "peak_q": 2.508e6}, "in5": {"hydrate_L": 0.0206, "peak_q": 2.405e6},
     "in1": {"hydrate_L": 0.004, "peak_q": 2.0e6},

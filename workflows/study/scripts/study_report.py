@@ -185,7 +185,13 @@ def equilibrium_curve(plan, pressures):
 
 
 def margin(plan, T, w):
-    prog = os.path.join(plan.bin, "mh_properties")
+    return _margin(plan.bin, T, w)
+
+
+@functools.lru_cache(maxsize=None)
+def _margin(bin_dir, T, w):
+    """T - T_eq from mh_properties, asked once per (T, sigma_w): every variant's map repeats the points."""
+    prog = os.path.join(bin_dir, "mh_properties")
     try:
         r = subprocess.run([prog, "--temperature", f"{T:.10g}", "--water-pressure", f"{w:.10g}", "--json"],
                            capture_output=True, text=True, check=True)
@@ -1027,10 +1033,9 @@ class Writer:
         self.p("", note, "")
         self.type_is_the_conditions(s3)
 
-    @staticmethod
-    def phase_of(r):
-        a = r["args"]
-        return a[a.index("--phase") + 1] if "--phase" in a else "paper"
+    def phase_of(self, r):
+        """The run's phase policy, from its variant's options (the example's default, paper, without one)."""
+        return self.plan.variant(r["variant"])["options"].get("phase", "paper")
 
     def paper_mirror(self, runs, margins):
         """Under `paper` L = |v| beyond the line: it grows again with the distance from it, so a point
