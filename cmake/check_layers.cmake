@@ -20,7 +20,7 @@ set(allowed_measure "core;io")
 set(allowed_engine "core;boundary;contact;integrate;neighbour")
 set(allowed_scene "core;boundary;contact;integrate;neighbour;engine")
 set(allowed_specimen "core;boundary;scene")
-set(allowed_protocol "core;boundary;contact;hydrate;io;scene;specimen")
+set(allowed_protocol "core;boundary;contact;hydrate;io;measure;scene;specimen")
 set(known_folders core hydrate io boundary integrate contact neighbour measure engine scene specimen protocol)
 
 file(GLOB_RECURSE headers RELATIVE ${ROOT}/include/mhbs ${ROOT}/include/mhbs/*.hpp)

@@ -20,6 +20,7 @@
 #include "mhbs/io/svg_canvas.hpp"  // write_file_atomically
 #include "mhbs/measure/result_folder.hpp"
 #include "mhbs/protocol/rate_check.hpp"
+#include "mhbs/measure/residual_strength.hpp"
 #include "mhbs/protocol/seed_check.hpp"
 
 namespace {
@@ -124,12 +125,10 @@ run_folder read_run(const std::string& dir) {
 }
 
 constexpr double residual_from = 0.05;
-/// The protocol's residual: the mean q over the last 2 % of strain.
-constexpr double protocol_residual_window = 0.02;
 
-/// The rows up to `end` of axial strain, with peak and residual (mean q over the last `window` of
-/// strain) over that range.
-p::biaxial_result up_to(const p::biaxial_result& full, double end, double window) {
+/// The rows up to `end` of axial strain, with peak and residual (spec section 9: the mean q over
+/// the second half of that range) over that range.
+p::biaxial_result up_to(const p::biaxial_result& full, double end) {
     p::biaxial_result r;
     r.bonds_initial = full.bonds_initial;
     r.peak_in_ramp = full.peak_in_ramp;
@@ -137,12 +136,8 @@ p::biaxial_result up_to(const p::biaxial_result& full, double end, double window
         if (s.eps_a <= end + 1e-9) r.history.push_back(s);
     for (const auto& s : r.history)
         if (s.q > r.peak_q) r.peak_q = s.q, r.eps_a_at_peak = s.eps_a;
-    double sum = 0;
-    int count = 0;
-    for (const auto& s : r.history)
-        if (s.eps_a >= end - window) sum += s.q, ++count;
     // A residual is the end of a test's softening: none before 5 % of axial strain.
-    r.residual_q = count && end >= residual_from - 1e-9 ? sum / count : NAN;
+    r.residual_q = end >= residual_from - 1e-9 ? m::residual_of(r.history, end).mean : NAN;
     return r;
 }
 
@@ -200,81 +195,48 @@ std::string seed_table(const p::seed_check_result& r) {
 
 int main(int argc, char** argv) {
     return mhbs_examples::run_main("convergence", [&] {
-        std::vector<std::string> dirs;
-        std::string csv_path, json_path, table = "all";
-        bool against_first = false, pairs = false;
-        double residual_window = protocol_residual_window;
-        for (int k = 1; k < argc; ++k) {
-            const std::string a = argv[k];
-            if (a == "--tolerances") {
-                // For scripts that judge a halving themselves: the bounds, from their one definition.
-                fmt::print("peak {:g} residual {:g} broken_share {:g}\n", p::peak_tolerance, p::residual_tolerance,
-                           p::broken_share_tolerance);
-                return 0;
-            }
-            if (a == "--help") {
-                fmt::print(
-                    "Usage: convergence [--against previous|first | --pairs] [--table runs|cost|holds|seeds] [--csv FILE]\n"
-                    "                   [--json FILE] [--residual-window EPS] DIR DIR [DIR...]\n"
-                    "       convergence --tolerances\n"
-                    "The quasi-static check across biaxial result folders of one specimen: each folder after the\n"
-                    "first is the next halving of a knob (strain rate, tolerance or increment) and is compared\n"
-                    "with the one before it (--against first: with the first folder, e.g. several knobs against\n"
-                    "one reference) over the strain range both reached: peak q (limit {:.0f} %), residual q\n"
-                    "(mean over the last 2 % of that range, where it ends at 5 % or beyond; limit {:.0f} %), broken\n"
-                    "share at 1 % and 5 % (limit {:.0f} points). Prints a table per run (peak, residual,\n"
-                    "eps_v at 5 and 10 %, broken share at 1 and 5 %, steps, wall time), then the cost before and\n"
-                    "during shear (timing.csv) and where the equilibrium driver's holds went (increments.csv);\n"
-                    "--table prints that table alone, without its heading (what docs/ embeds and\n"
-                    "scripts/docs_tables.sh checks). --csv writes the first table, --json each comparison.\n"
-                    "--pairs: the folders are pairs, a knob's value then its half, each pair on its own specimen\n"
-                    "(seed); each pair is compared as above, then the seed means are (--table seeds): the change\n"
-                    "of the means against the same limits, the standard error of the paired differences beside\n"
-                    "it (\"unresolved\" where twice that error exceeds the limit: the seeds cannot tell a change\n"
-                    "at the limit from none), and each specimen's own change.\n"
-                    "--residual-window EPS: average the residual over the last EPS of axial strain instead of\n"
-                    "the protocol's 0.02 (0 < EPS <= 0.05), to see how much of a residual's change is the\n"
-                    "post-peak sawtooth that the window averages over.\n"
-                    "--tolerances prints the three limits (as fractions) and exits.\n",
-                    100 * p::peak_tolerance, 100 * p::residual_tolerance, 100 * p::broken_share_tolerance);
-                return 0;
-            }
-            if (a == "--residual-window") {
-                const std::string v = k + 1 < argc ? argv[++k] : "";
-                char* end = nullptr;
-                const double w = std::strtod(v.c_str(), &end);
-                if (v.empty() || *end != '\0' || !(w > 0 && w <= residual_from))
-                    throw mhbs_examples::usage_error(fmt::format(
-                        "--residual-window must be an axial strain in (0, {:g}], got '{}'", residual_from, v));
-                residual_window = w;
-                continue;
-            }
-            if (a == "--pairs") {
-                pairs = true;
-                continue;
-            }
-            if (a == "--against") {
-                const std::string v = k + 1 < argc ? argv[++k] : "";
-                if (v != "previous" && v != "first")
-                    throw mhbs_examples::usage_error(fmt::format("--against must be previous or first, got '{}'", v));
-                against_first = v == "first";
-                continue;
-            }
-            if (a == "--table") {
-                if (k + 1 >= argc) throw mhbs_examples::usage_error("--table needs runs, cost or holds");
-                table = argv[++k];
-                if (table != "runs" && table != "cost" && table != "holds" && table != "seeds")
-                    throw mhbs_examples::usage_error(fmt::format("--table must be runs, cost, holds or seeds, got '{}'", table));
-                continue;
-            }
-            if (a == "--csv" || a == "--json") {
-                if (k + 1 >= argc) throw mhbs_examples::usage_error(fmt::format("{} needs a file name", a));
-                (a == "--csv" ? csv_path : json_path) = argv[++k];
-                continue;
-            }
-            if (a.rfind("--", 0) == 0) throw mhbs_examples::usage_error(fmt::format("unknown option {} (see --help)", a));
-            dirs.push_back(a);
+        mhbs_examples::arguments args(
+            "convergence",
+            fmt::format(
+                "The quasi-static check across biaxial result folders of one specimen: each folder after the\n"
+                "first is the next halving of a knob (strain rate, tolerance or increment) and is compared\n"
+                "with the one before it (--against first: with the first folder, e.g. several knobs against\n"
+                "one reference) over the strain range both reached: peak q (limit {:.0f} %), residual q (spec\n"
+                "section 9: the mean over the second half of that range, where it ends at 5 % or beyond;\n"
+                "limit {:.0f} %), broken share at 1 % and 5 % (limit {:.0f} points). Prints a table per run (peak,\n"
+                "residual, eps_v at 5 and 10 %, broken share at 1 and 5 %, steps, wall time), then the cost\n"
+                "before and during shear (timing.csv) and where the equilibrium driver's holds went\n"
+                "(increments.csv). Folders of runs still going are read as far as their history goes.",
+                100 * p::peak_tolerance, 100 * p::residual_tolerance, 100 * p::broken_share_tolerance),
+            {{"against", "previous|first", "compare each folder with the one before it (previous) or with the first", false},
+             {"pairs", "",
+              "the folders are pairs, a knob's value then its half, each pair on its own specimen (seed); each pair "
+              "is compared, then the seed means are (--table seeds): the change of the means against the same "
+              "limits, the standard error of the paired differences beside it (\"unresolved\" where twice that "
+              "error exceeds the limit), and each specimen's own change",
+              true},
+             {"table", "runs|cost|holds|seeds",
+              "print that table alone, without its heading (what docs/ embeds and scripts/docs_tables.sh checks)", false},
+             {"csv", "FILE", "write the first table as CSV", false},
+             {"json", "FILE", "write each comparison as JSON", false},
+             {"tolerances", "", "print the three limits (as fractions) and exit", true}},
+            "DIR DIR [DIR...]");
+        args.parse(argc, argv);
+        if (args.help()) {
+            fmt::print("{}", args.usage());
+            return 0;
         }
+        if (args.has("tolerances")) {
+            // For scripts that judge a halving themselves: the bounds, from their one definition.
+            fmt::print("peak {:g} residual {:g} broken_share {:g}\n", p::peak_tolerance, p::residual_tolerance,
+                       p::broken_share_tolerance);
+            return 0;
+        }
+        const std::vector<std::string>& dirs = args.operands();
+        const bool against_first = args.choice("against", {"previous", "first"}) == "first";
+        const bool pairs = args.has("pairs");
+        const std::string table = args.choice("table", {"all", "runs", "cost", "holds", "seeds"});
+        const std::string csv_path = args.text("csv", ""), json_path = args.text("json", "");
         if (dirs.size() < 2) throw mhbs_examples::usage_error("give two result folders or more (see --help)");
         if (pairs && (dirs.size() % 2 != 0 || against_first))
             throw mhbs_examples::usage_error(fmt::format(
@@ -299,7 +261,7 @@ int main(int argc, char** argv) {
         for (std::size_t k = 0; k < runs.size(); ++k) {
             const auto& r = runs[k];
             // Each run's own numbers over its whole range; the comparison over the range both reached.
-            const auto own = up_to(r.rows, r.rows.history.back().eps_a, residual_window);
+            const auto own = up_to(r.rows, r.rows.history.back().eps_a);
             const double ev5 = value_at(own, 0.05, &p::biaxial_sample::eps_v);
             const double ev10 = value_at(own, 0.10, &p::biaxial_sample::eps_v);
             const double b1 = p::broken_share_at(own, 0.01), b5 = p::broken_share_at(own, 0.05);
@@ -309,7 +271,7 @@ int main(int argc, char** argv) {
                 const auto& base = runs[against_first ? 0 : k - 1];
                 const double end = std::min(base.rows.history.back().eps_a, r.rows.history.back().eps_a);
                 // "setting": the pair differs in any knob; 1 and 0.5 stand for "this run" and "the next".
-                h = p::halving_check(up_to(base.rows, end, residual_window), up_to(r.rows, end, residual_window), 1.0,
+                h = p::halving_check(up_to(base.rows, end), up_to(r.rows, end), 1.0,
                                      "setting");
                 against = fmt::format("to {:.2g} %: peak {} %, residual {} %, broken {} / {} points: {}", 100 * end,
                                       pct(h.peak_change), pct(h.residual_change), pct(h.broken_change[0]),

@@ -24,8 +24,11 @@ public:
         bool flag;
     };
 
-    arguments(std::string program, std::string summary, std::vector<option> options)
-        : program_(std::move(program)), summary_(std::move(summary)), options_(std::move(options)) {
+    /// `operands`: what the program takes besides options (e.g. "DIR [DIR...]"), shown in the usage
+    /// line; empty: none, and a bare word is an error.
+    arguments(std::string program, std::string summary, std::vector<option> options, std::string operands = "")
+        : program_(std::move(program)), summary_(std::move(summary)), operands_hint_(std::move(operands)),
+          options_(std::move(options)) {
         options_.push_back({"help", "", "show this help", true});
         options_.push_back({"help-markdown", "", "the options as a Markdown table (what docs/ embeds), then exit", true});
     }
@@ -34,7 +37,11 @@ public:
     void parse(int argc, char** argv) {
         for (int k = 1; k < argc; ++k) {
             std::string a = argv[k];
-            if (a.rfind("--", 0) != 0) throw usage_error(fmt::format("unexpected argument '{}'", a));
+            if (a.rfind("--", 0) != 0) {
+                if (operands_hint_.empty()) throw usage_error(fmt::format("unexpected argument '{}'", a));
+                operands_.push_back(a);
+                continue;
+            }
             a = a.substr(2);
             std::string value;
             bool has_value = false;
@@ -66,6 +73,18 @@ public:
         return names;
     }
     [[nodiscard]] bool has(const std::string& name) const { return values_.count(name) > 0; }
+    /// The words given that are not options, in order.
+    [[nodiscard]] const std::vector<std::string>& operands() const noexcept { return operands_; }
+
+    /// The value of --name, which must be one of `allowed` (its first entry when absent).
+    [[nodiscard]] std::string choice(const std::string& name, const std::vector<std::string>& allowed) const {
+        const std::string v = text(name, allowed.front());
+        for (const auto& a : allowed)
+            if (a == v) return v;
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        throw usage_error(fmt::format("--{} must be one of {}, got '{}'", name, list, v));
+    }
 
     [[nodiscard]] std::string text(const std::string& name, const std::string& fallback) const {
         auto it = values_.find(name);
@@ -106,7 +125,8 @@ public:
             for (const auto& o : options_) s += fmt::format("| `{}` | {} |\n", cell(label(o)), cell(o.help));
             return s;
         }
-        std::string s = fmt::format("{}\n\nusage: {} [options]\n\noptions:\n", summary_, program_);
+        std::string s = fmt::format("{}\n\nusage: {} [options]{}\n\noptions:\n", summary_, program_,
+                                    operands_hint_.empty() ? "" : " " + operands_hint_);
         for (const auto& o : options_) s += fmt::format("  {:<30} {}\n", label(o), o.help);
         return s;
     }
@@ -117,9 +137,10 @@ private:
         return o.flag ? fmt::format("--{}", o.name) : fmt::format("--{} {}", o.name, o.value_hint);
     }
 
-    std::string program_, summary_;
+    std::string program_, summary_, operands_hint_;
     std::vector<option> options_;
     std::map<std::string, std::string> values_;
+    std::vector<std::string> operands_;
 
     const option* find(const std::string& name) const {
         for (const auto& o : options_)

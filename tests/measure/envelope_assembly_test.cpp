@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -77,4 +78,27 @@ TEST_CASE("a biaxial summary gives an envelope point", "[measure][envelope]") {
     CHECK(p.residual_sigma_1() == 3203712.4175237902);
     CHECK(s.temperature == 274);
     CHECK(s.water_pressure == 1e7);
+}
+
+TEST_CASE("a summary older than the decided residual is read with the residual of its history", "[measure][envelope]") {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("mhbs_old_summary_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    auto put = [&](const char* name, const std::string& text) {
+        std::FILE* f = std::fopen((dir / name).c_str(), "w");
+        REQUIRE(f);
+        std::fputs(text.c_str(), f);
+        std::fclose(f);
+    };
+    // Rows at 0, 2, 4, 6, 8, 10 % with q 0, 3000, 1000, 1400, 1000, 1400 kPa. Its summary says 1200
+    // (the last 2 %: rows 8 and 10); the second half (5-10 %: rows 6, 8, 10) is 3800 / 3 = 1266.67 kPa.
+    put("history.csv",
+        "step,time,eps_a,sigma_1,sigma_3,q,eps_v\n0,0,0,0,0,0,0\n1,1,0.02,0,0,3000000,0\n2,2,0.04,0,0,1000000,0\n"
+        "3,3,0.06,0,0,1400000,0\n4,4,0.08,0,0,1000000,0\n5,5,0.10,0,0,1400000,0\n");
+    put("summary.json", R"({"peak_q": 3000000, "residual_q": 1200000, "inputs": {"confining": 1000000}})");
+    CHECK(m::read_biaxial_summary(dir.string()).residual_q == Approx(3.8e6 / 3));
+    // A summary of today's program (it has residual_q_std) is taken as written.
+    put("summary.json", R"({"peak_q": 3000000, "residual_q": 1266000, "residual_q_std": 188562, "inputs": {"confining": 1000000}})");
+    CHECK(m::read_biaxial_summary(dir.string()).residual_q == 1266000);
+    fs::remove_all(dir);
 }

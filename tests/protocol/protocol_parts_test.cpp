@@ -12,6 +12,7 @@
 #include "mhbs/boundary/servo_walls.hpp"
 #include "mhbs/protocol/biaxial_protocol.hpp"
 #include "mhbs/protocol/initial_yield.hpp"
+#include "mhbs/measure/residual_strength.hpp"
 #include "mhbs/protocol/seed_check.hpp"
 
 static_assert(mhbs::boundary::BiaxialBoundary<mhbs::boundary::flexible_membrane>);
@@ -135,4 +136,34 @@ TEST_CASE("the check over seeds judges the change of the seed means and gives it
     CHECK(std::isnan(one.residual.standard_error));
     CHECK_FALSE(one.residual.resolved());
     CHECK_THROWS_AS(seed_check({}), mhbs::invalid_parameter);
+}
+
+TEST_CASE("the residual is the mean q over the second half of the strain, with its deviation", "[protocol][residual]") {
+    // Rows every 1 % of strain to 10 %, q (kPa): 0, 3000 at the peak (1 %), then 1000 and 1400
+    // alternating from 2 % (1000 at even, 1400 at odd per cent). Second half: 5-10 %, six rows
+    // 1400, 1000, 1400, 1000, 1400, 1000 (5 % odd): mean 1200 kPa, every row 200 kPa off it, so the
+    // population deviation is 200 kPa. The last 2 % (8, 9, 10 %) would give 1133.3: a window of
+    // three teeth measures the saw, not the material.
+    std::vector<mhbs::protocol::biaxial_sample> rows;
+    for (int k = 0; k <= 10; ++k) {
+        mhbs::protocol::biaxial_sample s;
+        s.eps_a = 0.01 * k;
+        s.q = k == 0 ? 0.0 : k == 1 ? 3.0e6 : (k % 2 == 0 ? 1.0e6 : 1.4e6);
+        rows.push_back(s);
+    }
+    const auto r = mhbs::measure::residual_of(rows);
+    CHECK(r.from == Approx(0.05));
+    CHECK(r.to == Approx(0.10));
+    CHECK(r.rows == 6);
+    CHECK(r.mean == Approx(1.2e6));
+    CHECK(r.standard_deviation == Approx(2.0e5));
+    // Up to 6 %: the window is 3-6 % (1400, 1000, 1400, 1000): mean 1200 kPa again, four rows.
+    const auto cut = mhbs::measure::residual_of(rows, 0.06);
+    CHECK(cut.rows == 4);
+    CHECK(cut.mean == Approx(1.2e6));
+    // A row landing 1e-10 below its mark (the driver's rounding) still counts.
+    rows[5].eps_a = 0.05 - 1e-10;
+    CHECK(mhbs::measure::residual_of(rows).rows == 6);
+    // No rows: nothing to average.
+    CHECK(std::isnan(mhbs::measure::residual_of(std::vector<mhbs::protocol::biaxial_sample>{}).mean));
 }

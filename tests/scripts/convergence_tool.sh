@@ -12,7 +12,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 # folder NAME PEAK_KPA RESIDUAL_KPA INTACT_AT_1 INTACT_AT_5: rows at 0, 1, ..., 6 % of axial
 # strain, 1,000 bonds at O; q is PEAK at 1 % and RESIDUAL from 2 % on, so the residual (mean q over
-# the last 2 % of the range, rows at 4, 5 and 6 %) is RESIDUAL. Intact bonds fall linearly from
+# the second half of the range, rows at 3, 4, 5 and 6 %) is RESIDUAL. Intact bonds fall linearly from
 # INTACT_AT_1 at 1 % to INTACT_AT_5 at 5 % and stay there.
 folder() {
   local d=$dir/$1
@@ -85,17 +85,22 @@ grep -q "^| residual q (kPa) | 560 | 500 | 12.0 % | 32.0 % | +44.0, -20.0 % | 10
 "$conv" --pairs "$dir/p1" "$dir/p1h" "$dir/p2" >"$dir/odd.txt" 2>&1
 (($? == 2)) && grep -q "got 3 folders" "$dir/odd.txt" || fail "an odd number of folders under --pairs was not refused: $(cat "$dir/odd.txt")"
 
-# 8: --residual-window: w is a with q 1000 kPa at 2 and 3 %. Over the protocol's last 2 % (rows at
-# 4, 5, 6 %) both residuals are 500 kPa; over the last 4 % (rows 2-6 %) w's is (2 x 1000 + 3 x 500) / 5
-# = 700 kPa, 40 % over a's 500.
+# 8: the residual is the mean q over the second half of the range (spec section 9). w is a with q
+# 1000 kPa at 2 % and 3 %. Over the 6 % of both, the window is 3-6 % (rows 3, 4, 5, 6): w's residual
+# is (1000 + 3 x 500) / 4 = 625 kPa, 25 % over a's 500. Cut at 4 % by a shorter run x (rows to 4 %),
+# the window is 2-4 % (rows 2, 3, 4): w's is (2 x 1000 + 500) / 3 = 833.3 kPa against x's 500: but
+# neither reached 5 %, so no residual is judged ("-").
 folder w 1000 500 800 600
 sed -i 's/^\(200,2,0.02,0,0,\)500000,/\11000000,/; s/^\(300,3,0.03,0,0,\)500000,/\11000000,/' "$dir/w/history.csv"
-"$conv" "$dir/w" "$dir/a" >"$dir/w2.txt" 2>&1 || fail "convergence w a: $(cat "$dir/w2.txt")"
-grep -q "residual 0.0 %" "$dir/w2.txt" || fail "w a over the last 2 %: $(cat "$dir/w2.txt")"
-"$conv" --residual-window 0.04 "$dir/w" "$dir/a" >"$dir/w4.txt" 2>&1 || fail "convergence --residual-window: $(cat "$dir/w4.txt")"
-grep -q "residual 40.0 %" "$dir/w4.txt" || fail "w a over the last 4 %: $(cat "$dir/w4.txt")"
-"$conv" --residual-window 0.1 "$dir/w" "$dir/a" >"$dir/w10.txt" 2>&1
-(($? == 2)) && grep -q "got '0.1'" "$dir/w10.txt" || fail "a window over 5 % was not refused: $(cat "$dir/w10.txt")"
+"$conv" "$dir/a" "$dir/w" >"$dir/w2.txt" 2>&1 || fail "convergence a w: $(cat "$dir/w2.txt")"
+grep -q "residual 20.0 %" "$dir/w2.txt" || fail "a w over the second half (500 against 625: 20 % of 625): $(cat "$dir/w2.txt")"
+grep -q "^| w | 6.00 % (unfinished) | 1000 at 1.00 % | 625 |" "$dir/w2.txt" || fail "w's own residual: $(cat "$dir/w2.txt")"
+folder x 1000 500 800 600
+sed -i '/^[56]00,/d' "$dir/x/history.csv"
+"$conv" "$dir/w" "$dir/x" >"$dir/wx.txt" 2>&1 || fail "convergence w x: $(cat "$dir/wx.txt")"
+grep -q "to 4 %: peak 0.0 %, residual - %" "$dir/wx.txt" || fail "a residual judged before 5 %: $(cat "$dir/wx.txt")"
+"$conv" --table none "$dir/a" "$dir/w" >"$dir/none.txt" 2>&1
+(($? == 2)) && grep -q "got 'none'" "$dir/none.txt" || fail "--table none was not refused: $(cat "$dir/none.txt")"
 
 # 9: the limits as scripts read them, and refusals.
 [[ $("$conv" --tolerances) == "peak 0.05 residual 0.1 broken_share 0.05" ]] || fail "--tolerances: $("$conv" --tolerances)"

@@ -13,7 +13,7 @@ report_head: workflows/study/study_head.md
 bin: build/examples
 threads: 1
 checkpoint_every: 0.01
-max_strain: 0.10             # E is at 10 %; the residual is the mean q over 8-10 %
+max_strain: 0.10             # E is at 10 %; the residual is the mean q over 5-10 % (spec section 9)
 seeds: [1]
 loadings:                    # the full-size test's loading (--preset full-size without its size)
   small_increments: {loading: equilibrium, move: affine, strain-increment: 2.5e-5, max-increment: 2.0e-4,

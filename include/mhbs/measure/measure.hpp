@@ -14,6 +14,7 @@
 #include "mhbs/measure/measurement_circle.hpp"
 #include "mhbs/measure/mohr_coulomb.hpp"
 #include "mhbs/measure/pure_rotation.hpp"
+#include "mhbs/measure/residual_strength.hpp"
 #include "mhbs/measure/result_folder.hpp"
 #include "mhbs/measure/scalar_field.hpp"
 #include "mhbs/measure/shear_band.hpp"

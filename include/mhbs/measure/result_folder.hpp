@@ -28,6 +28,7 @@
 #include <fmt/format.h>
 
 #include "mhbs/core/error.hpp"
+#include "mhbs/measure/residual_strength.hpp"
 
 namespace mhbs::measure {
 
@@ -350,9 +351,27 @@ struct biaxial_summary {
     return s;
 }
 
+/// A history row as the residual needs it.
+struct strain_and_q {
+    double eps_a = 0, q = 0;
+};
+
+/// The summary of a folder. A summary older than spec section 9's decided residual (it has no
+/// residual_q_std: its residual_q is the mean over the last 2 % of strain) gets the residual
+/// recomputed from the folder's history.csv, so old kept runs are read under today's definition.
 [[nodiscard]] inline biaxial_summary read_biaxial_summary(const std::string& dir) {
     const std::string path = dir + "/summary.json";
-    return parse_biaxial_summary(detail::read_text(path), path);
+    const std::string text = detail::read_text(path);
+    biaxial_summary s = parse_biaxial_summary(text, path);
+    const std::string history = dir + "/history.csv";
+    if (!json_number(text, "residual_q_std") && std::filesystem::exists(history)) {
+        std::vector<strain_and_q> rows;
+        for (const auto& row : detail::read_numeric_csv(history, {"step", "time", "eps_a", "sigma_1", "sigma_3", "q"}))
+            rows.push_back({row[2], row[5]});
+        const double mean = residual_of(rows).mean;
+        if (std::isfinite(mean)) s.residual_q = mean;
+    }
+    return s;
 }
 
 }  // namespace mhbs::measure

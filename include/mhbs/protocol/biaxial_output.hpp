@@ -217,6 +217,8 @@ public:
             .number("eps_a_at_peak", res.eps_a_at_peak)
             .boolean("peak_in_ramp", res.peak_in_ramp)
             .number("residual_q", res.residual_q)
+            .number("residual_q_std", res.residual_q_std)
+            .number("residual_from", res.residual_from)
             .integer("bonds_initial", res.bonds_initial)
             .integer("bonds_intact_end", res.history.empty() ? 0 : res.history.back().bonds_intact)
             .number("S_MH", res.saturation)

@@ -37,6 +37,7 @@
 #include "mhbs/protocol/consolidation.hpp"
 #include "mhbs/protocol/initial_yield.hpp"
 #include "mhbs/protocol/loading.hpp"
+#include "mhbs/measure/residual_strength.hpp"
 #include "mhbs/protocol/specimen_snapshot.hpp"
 #include "mhbs/scene/mh_biaxial.hpp"
 #include "mhbs/specimen/layered_compaction.hpp"
@@ -540,15 +541,10 @@ private:
         res.states.push_back({'B', res.eps_a_at_peak, res.peak_q});
         std::stable_sort(res.states.begin(), res.states.end(),
                          [](const state_marker& a, const state_marker& b) { return a.eps_a < b.eps_a; });
-        const double end = res.history.back().eps_a;
-        double sum = 0;
-        int count = 0;
-        for (const auto& m : res.history)
-            if (m.eps_a >= end - 0.02) {
-                sum += m.q;
-                ++count;
-            }
-        res.residual_q = count ? sum / count : 0.0;
+        const measure::residual_strength residual = measure::residual_of(res.history);
+        res.residual_q = residual.mean;
+        res.residual_q_std = residual.standard_deviation;
+        res.residual_from = residual.from;
     }
 
     /// The equilibrium driver lands each move on its target strain to rounding; rows, states and the

@@ -39,6 +39,8 @@ struct biaxial_result {
     std::vector<biaxial_sample> history;
     std::vector<state_marker> states;
     double peak_q = 0, eps_a_at_peak = 0, residual_q = 0;
+    // Set at the end of the run (residual_strength.hpp), so not in checkpoints.
+    double residual_q_std = 0, residual_from = 0;
     std::int64_t bonds_initial = 0;
     double saturation = 0;  // S_MH, Eq. 7 (0 when unbonded)
     double void_ratio = 0;  // of the consolidated specimen, from the membrane polygon
