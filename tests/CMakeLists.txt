@@ -48,6 +48,10 @@ if(TARGET biaxial)
   add_test(NAME protocol.cli_defaults_adapt_and_conflicts_are_refused
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/cli_defaults.sh $<TARGET_FILE:biaxial> ${CMAKE_CURRENT_BINARY_DIR}/cli_defaults)
 endif()
+if(TARGET calibration)
+  add_test(NAME tools.calibration_scores_hand_made_folders
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/calibration_tool.sh $<TARGET_FILE:calibration> ${CMAKE_CURRENT_BINARY_DIR}/calibration_tool)
+endif()
 if(TARGET convergence)
   add_test(NAME tools.convergence_applies_the_library_tolerances
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/convergence_tool.sh $<TARGET_FILE:convergence> ${CMAKE_CURRENT_BINARY_DIR}/convergence_tool)

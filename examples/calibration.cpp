@@ -1,0 +1,96 @@
+// calibration: what the calibration of the bond law's open choices reads its runs by
+// (docs/calibration.md). `calibration score DIR...` reads every biaxial result folder at or below
+// the DIRs (summary.json, history.csv, localization/bands.json) and prints the scorecard of the
+// source's findings (spec section 10; measure/scorecard.hpp): each finding with its measure and
+// threshold, the values with the seed scatter, and the verdict.
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "common/arguments.hpp"
+#include "common/run_main.hpp"
+#include "mhbs/io/svg_canvas.hpp"  // write_file_atomically
+#include "mhbs/measure/scorecard.hpp"
+
+namespace {
+
+namespace m = mhbs::measure;
+
+std::string envelope_table(const std::vector<m::condition_envelope>& envs) {
+    std::string t =
+        "| condition | seeds | peak c (kPa) | peak phi (deg) | residual c (kPa) | residual phi (deg) |\n"
+        "|---|---|---|---|---|---|\n";
+    for (const auto& e : envs) {
+        std::string seeds;
+        for (int s : e.seeds) seeds += (seeds.empty() ? "" : ", ") + std::to_string(s);
+        t += fmt::format("| {} | {} | {} | {} | {} | {} |\n", m::detail::condition_name(e.temperature, e.water_pressure),
+                         seeds, m::detail::with_scatter(m::spread(e.c_peak), 1e-3, 0),
+                         m::detail::with_scatter(m::spread(e.phi_peak), 1, 1),
+                         m::detail::with_scatter(m::spread(e.c_residual), 1e-3, 0),
+                         m::detail::with_scatter(m::spread(e.phi_residual), 1, 1));
+    }
+    return t;
+}
+
+/// One Markdown row of verdicts (a candidate beside others), and the header it goes under.
+std::string verdict_row(const std::string& label, const std::vector<m::finding>& findings) {
+    std::string row = "| " + label + " |";
+    for (const auto& f : findings) row += fmt::format(" {}{} |", m::verdict_name(f.result), f.count.empty() ? "" : " (" + f.count + ")");
+    return row + "\n";
+}
+
+std::string verdict_header(const std::vector<m::finding>& findings) {
+    std::string h = "| candidate |", rule = "|---|";
+    for (const auto& f : findings) h += " " + f.source + " |", rule += "---|";
+    return h + "\n" + rule + "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return mhbs_examples::run_main("calibration", [&] {
+        mhbs_examples::arguments args(
+            "calibration score",
+            "The scorecard of the source's findings (spec section 10) over biaxial result folders: every folder\n"
+            "holding summary.json at or below the DIRs is read (history.csv, and localization/bands.json where\n"
+            "there). Envelope findings come from a Mohr-Coulomb fit per (T, sigma_w) and seed over its confining\n"
+            "pressures (peak: the largest q; residual: the mean q over the second half of the strain, spec\n"
+            "section 9), then the seed means and half ranges; single-test findings from the bonded runs at\n"
+            "--confining. Each row: the finding, how it is measured with its threshold, the values, the verdict\n"
+            "(met, partly, not met, within the seed scatter, not measured) with the cases that meet it.",
+            {{"table", "findings|envelopes|verdicts|header",
+              "findings: the scorecard (default); envelopes: c and phi per condition; verdicts: one row of verdicts "
+              "(--label) to set beside other candidates; header: the header of those rows",
+              false},
+             {"label", "NAME", "the first cell of --table verdicts (default: the first DIR)", false},
+             {"confining", "Pa", "sigma_3' of the single-test findings (default 1e6)", false},
+             {"out", "FILE", "also write the table to FILE", false}},
+            "score DIR [DIR...]");
+        args.parse(argc, argv);
+        if (args.help()) {
+            fmt::print("{}", args.usage());
+            return 0;
+        }
+        std::vector<std::string> dirs = args.operands();
+        if (dirs.empty() || dirs.front() != "score")
+            throw mhbs_examples::usage_error("the first word must be 'score' (see --help)");
+        dirs.erase(dirs.begin());
+        if (dirs.empty()) throw mhbs_examples::usage_error("give one result folder or more after 'score'");
+        const std::string table = args.choice("table", {"findings", "envelopes", "verdicts", "header"});
+        const double confining = args.number("confining", 1.0e6);
+        mhbs::require_in_closed("--confining", confining, 1.0e4, 1.0e8, " (Pa)");
+        std::vector<m::scored_run> runs;
+        for (const auto& d : m::find_run_folders(dirs)) runs.push_back(m::read_scored_run(d));
+        if (runs.empty()) throw mhbs::invalid_parameter("result folder", fmt::format("no summary.json at or below '{}'", dirs.front()));
+        const auto findings = m::score(runs, confining);
+        std::string text;
+        if (table == "findings") text = m::scorecard_markdown(findings);
+        if (table == "envelopes") text = envelope_table(m::fit_envelopes(runs));
+        if (table == "verdicts") text = verdict_row(args.text("label", dirs.front()), findings);
+        if (table == "header") text = verdict_header(findings);
+        fmt::print("{}", text);
+        if (args.has("out")) mhbs::io::write_file_atomically(args.text("out", ""), text);
+        return 0;
+    });
+}

@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# build/examples/calibration score on hand-made result folders: it finds every run below the folders
+# given, reads the bands of localization/bands.json, fits the envelope of each condition and seed,
+# and refuses what it cannot read by name.
+# Usage: calibration_tool.sh path/to/calibration work-dir
+set -uo pipefail
+tool=$1
+dir=$2
+rm -rf "$dir"
+mkdir -p "$dir"
+fail() { echo "FAIL: $*"; exit 1; }
+
+# run DIR T W S3 SEED PEAK_KPA RESIDUAL_KPA: rows at 0, 1, ..., 6 % of axial strain, q PEAK at 1 %
+# and RESIDUAL from 2 % on (so the second half, 3-6 %, averages to RESIDUAL); 1,000 bonds, 100 broken
+# by 1 % and 500 by 6 %, shear-tension 300 of them. States O, A (0.5 %), B (1 %).
+run() {
+  local d=$dir/$1
+  mkdir -p "$d"
+  {
+    echo "step,time,eps_a,sigma_1,sigma_3,q,eps_v,bonds_intact"
+    for k in 0 1 2 3 4 5 6; do
+      local q intact
+      case $k in 0) q=0 ;; 1) q=$6 ;; *) q=$7 ;; esac
+      case $k in 0) intact=1000 ;; 1) intact=900 ;; *) intact=$((900 - 80 * (k - 1))) ;; esac
+      echo "$k,$k,0.0$k,0,0,${q}000,0,$intact"
+    done
+  } >"$d/history.csv"
+  cat >"$d/summary.json" <<JSON
+{"peak_q": ${6}000, "eps_a_at_peak": 0.01, "residual_q": ${7}000, "residual_q_std": 0, "bonds_initial": 1000,
+ "states": "OAB", "states_eps_a": [0, 0.005, 0.01], "final_eps_v": 0,
+ "broken_tension": 0, "broken_compression": 100, "broken_shear_tension": 300, "broken_shear_compression": 100,
+ "inputs": {"temperature": $2, "water_pressure": $3, "confining": $4, "seed": $5}}
+JSON
+}
+# sigma_1 = s3 + q at 0.5 / 1 / 2 MPa: peaks 1500 / 2000 / 3000 kPa give s = 1250, 2000, 3500 and
+# t = 750, 1000, 1500 kPa: t = 333.3 + s / 3 exactly, sin(phi) = 1/3 (phi 19.47 deg), c = 333.3 /
+# cos(phi) = 353.6 kPa. Residuals 1000 / 2000 / 4000 kPa: s = 1000, 2000, 4000, t = 500, 1000, 2000:
+# t = s / 2, phi_r 30 deg, c_r 0.
+run a/T274/s500 274 1.0e7 5.0e5 1 1500 1000
+run a/T274/s1000 274 1.0e7 1.0e6 1 2000 2000
+run a/T274/s2000 274 1.0e7 2.0e6 1 3000 4000
+mkdir -p "$dir/a/T274/s1000/localization"
+echo '{"results": {"E": {"since_O": {"average": {"type": 2}}}}, "breakage_since_B_in_band": {"E": {"fraction_inside": 0.7}}}' \
+  >"$dir/a/T274/s1000/localization/bands.json"
+
+"$tool" score "$dir/a" >"$dir/score.md" 2>&1 || fail "score: $(cat "$dir/score.md")"
+grep -q "^| a significant peak cohesion.* | 274 K / 10 MPa: 354 | not met (0 of 1) |" "$dir/score.md" ||
+  fail "peak c 354 kPa is below 700 at 274 K / 10 MPa: $(cat "$dir/score.md")"
+grep -q "^| a peak friction angle below the residual one .* | 274 K / 10 MPa: 19.5 / 30.0 | met (1 of 1) |" "$dir/score.md" ||
+  fail "phi 19.5 against 30.0: $(cat "$dir/score.md")"
+# The 1 MPa run is the single test: 100 of 1000 broken by A at 0.5 % (interpolated: 1 - 950/1000 =
+# 0.05, not below 0.05), shear-tension-dominated with type 2, 70 % of the later breakage in its band.
+grep -q "^| little bond breakage before initial yield (A) .* | not met (0 of 1) |" "$dir/score.md" || fail "A: $(cat "$dir/score.md")"
+grep -q "^| the great majority of the later breakage in the band .* | 0.7 to 0.7 over 1 runs | met (1 of 1) |" "$dir/score.md" ||
+  fail "band share: $(cat "$dir/score.md")"
+grep -q "^| shear-tension-dominated specimens form band types 1 and 2.* | met (1 of 1) |" "$dir/score.md" ||
+  fail "band type against mode: $(cat "$dir/score.md")"
+"$tool" score --table envelopes "$dir/a" >"$dir/env.md" 2>&1 || fail "envelopes: $(cat "$dir/env.md")"
+grep -q "^| 274 K / 10 MPa | 1 | 354 | 19.5 | 0 | 30.0 |" "$dir/env.md" || fail "envelope table: $(cat "$dir/env.md")"
+"$tool" score --table verdicts --label today "$dir/a" | grep -q "^| today | not met (0 of 1) | met (1 of 1) | met (1 of 1) |" ||
+  fail "verdict row: $("$tool" score --table verdicts --label today "$dir/a")"
+
+# Refusals, each with exit code 2 and the bad value named.
+"$tool" "$dir/a" >"$dir/no_score.txt" 2>&1
+(($? == 2)) && grep -q "'score'" "$dir/no_score.txt" || fail "a missing 'score' was not refused: $(cat "$dir/no_score.txt")"
+"$tool" score "$dir/missing" >"$dir/missing.txt" 2>&1
+(($? == 2)) && grep -q "missing" "$dir/missing.txt" || fail "a missing folder was not refused by name: $(cat "$dir/missing.txt")"
+"$tool" score --table all "$dir/a" >"$dir/table.txt" 2>&1
+(($? == 2)) && grep -q "got 'all'" "$dir/table.txt" || fail "--table all was not refused: $(cat "$dir/table.txt")"
+mkdir -p "$dir/empty"
+"$tool" score "$dir/empty" >"$dir/empty.txt" 2>&1
+(($? == 2)) && grep -q "no summary.json" "$dir/empty.txt" || fail "a folder without runs was not refused: $(cat "$dir/empty.txt")"
+echo "calibration_tool: all checks passed"
