@@ -58,7 +58,9 @@ int main(int argc, char** argv) {
             "pressures (peak: the largest q; residual: the mean q over the second half of the strain, spec\n"
             "section 9), then the seed means and half ranges; single-test findings from the bonded runs at\n"
             "--confining. Each row: the finding, how it is measured with its threshold, the values, the verdict\n"
-            "(met, partly, not met, within the seed scatter, not measured) with the cases that meet it.",
+            "(met, partly, not met, within the seed scatter, not measured) with the cases that meet it. All runs\n"
+            "must be of one candidate (the bond law's choices and the phase policy); a seed at another size is\n"
+            "another specimen.",
             {{"table", "findings|envelopes|verdicts|header",
               "findings: the scorecard (default); envelopes: c and phi per condition; verdicts: one row of verdicts "
               "(--label) to set beside other candidates; header: the header of those rows",
@@ -83,6 +85,12 @@ int main(int argc, char** argv) {
         std::vector<m::scored_run> runs;
         for (const auto& d : m::find_run_folders(dirs)) runs.push_back(m::read_scored_run(d));
         if (runs.empty()) throw mhbs::invalid_parameter("result folder", fmt::format("no summary.json at or below '{}'", dirs.front()));
+        // One candidate at a time: its fits would mix another's runs of the same seed and condition.
+        for (const auto& r : runs)
+            if (r.settings != runs.front().settings)
+                throw mhbs_examples::usage_error(fmt::format(
+                    "the folders hold runs of two candidates, score them apart:\n  {}: {}\n  {}: {}", runs.front().dir,
+                    runs.front().settings, r.dir, r.settings));
         const auto findings = m::score(runs, confining);
         std::string text;
         if (table == "findings") text = m::scorecard_markdown(findings);

@@ -67,6 +67,11 @@ grep -q "^| 274 K / 10 MPa | 1 | 354 | 19.5 | 0 | 30.0 |" "$dir/env.md" || fail 
 (($? == 2)) && grep -q "missing" "$dir/missing.txt" || fail "a missing folder was not refused by name: $(cat "$dir/missing.txt")"
 "$tool" score --table all "$dir/a" >"$dir/table.txt" 2>&1
 (($? == 2)) && grep -q "got 'all'" "$dir/table.txt" || fail "--table all was not refused: $(cat "$dir/table.txt")"
+run b/T274/s1000 274 1.0e7 1.0e6 1 2000 2000
+sed -i 's/"seed": 1}/"seed": 1, "phase": "signed"}/' "$dir/b/T274/s1000/summary.json"
+"$tool" score "$dir/a" "$dir/b" >"$dir/mixed.txt" 2>&1
+(($? == 2)) && grep -q "two candidates" "$dir/mixed.txt" && grep -q "phase signed" "$dir/mixed.txt" ||
+  fail "runs of two candidates were not refused: $(cat "$dir/mixed.txt")"
 mkdir -p "$dir/empty"
 "$tool" score "$dir/empty" >"$dir/empty.txt" 2>&1
 (($? == 2)) && grep -q "no summary.json" "$dir/empty.txt" || fail "a folder without runs was not refused: $(cat "$dir/empty.txt")"

@@ -32,7 +32,9 @@ inline constexpr double scorecard_nan = std::numeric_limits<double>::quiet_NaN()
 /// One biaxial run as the scorecard reads it.
 struct scored_run {
     std::string dir;
+    std::string settings;  // the bond law's choices and phase policy: one candidate's runs share it
     int seed = 0;
+    long long particles = 0;
     double temperature = 0, water_pressure = 0, confining = 0;
     double peak_q = 0, eps_a_at_peak = 0, residual_q = scorecard_nan, final_eps_v = scorecard_nan;
     std::int64_t bonds_initial = 0;
@@ -43,6 +45,7 @@ struct scored_run {
     std::vector<double> states_eps_a;
     // From localization/bands.json (absent: type -1, NaN).
     int band_type = -1;
+    int band_criteria = -1;  // how many of the four criteria found the band of E that the most found
     double in_band = scorecard_nan, void_in = scorecard_nan, void_out = scorecard_nan;
     double omega_in = scorecard_nan, omega_out = scorecard_nan;
 };
@@ -141,6 +144,17 @@ namespace detail {
     r.states = s.states;
     r.states_eps_a = s.states_eps_a;
     r.seed = int(json_number(text, "inputs.seed").value_or(0));
+    r.particles = (long long)json_number(text, "particles").value_or(0);
+    // `"bonds": false` marks an unbonded run (--no-bonds); older summaries without the key had bonds.
+    const std::size_t at = json_value_position(text, "inputs.bonds");
+    const bool bonds = at == std::string::npos || text.find_first_not_of(" \t\r\n", at) == text.find("true", at);
+    r.settings = bonds ? fmt::format("phase {}, post-failure {}, thickness {}, l_min {:g} m, bond order {}",
+                                     json_string(text, "inputs.phase").value_or("?"),
+                                     json_string(text, "inputs.post_failure").value_or("?"),
+                                     json_string(text, "inputs.thickness").value_or("?"),
+                                     json_number(text, "inputs.l_min").value_or(scorecard_nan),
+                                     json_string(text, "inputs.bond_order").value_or("?"))
+                       : std::string("no bonds");
     r.bonds_initial = std::int64_t(json_number(text, "bonds_initial").value_or(0));
     r.final_eps_v = json_number(text, "final_eps_v").value_or(scorecard_nan);
     static constexpr std::array<const char*, 4> keys{"broken_tension", "broken_compression", "broken_shear_tension",
@@ -161,6 +175,9 @@ namespace detail {
                 r.band_type = int(*t);
                 break;
             }
+        for (int k = 1; k <= 9; ++k)
+            if (const auto c = json_number(b, fmt::format("results.E.since_O.average.band_{}.criteria", k)))
+                r.band_criteria = std::max(r.band_criteria, int(*c));
         r.in_band = json_number(b, "breakage_since_B_in_band.E.fraction_inside").value_or(scorecard_nan);
         const auto vi0 = json_number(b, "evolution.inside.void_ratio_start"), vi1 = json_number(b, "evolution.inside.void_ratio_end");
         const auto vo0 = json_number(b, "evolution.outside.void_ratio_start"), vo1 = json_number(b, "evolution.outside.void_ratio_end");
@@ -215,8 +232,9 @@ struct seed_spread {
 /// The fits per (T, sigma_w) and seed over the confining pressures of that seed's runs (at least two
 /// distinct ones; a seed with fewer is left out).
 [[nodiscard]] inline std::vector<condition_envelope> fit_envelopes(const std::vector<scored_run>& runs) {
-    std::map<std::tuple<double, double, int>, std::vector<const scored_run*>> groups;
-    for (const auto& r : runs) groups[{r.temperature, r.water_pressure, r.seed}].push_back(&r);
+    // A specimen is a seed at a size: the same seed at another size is another specimen.
+    std::map<std::tuple<double, double, int, long long>, std::vector<const scored_run*>> groups;
+    for (const auto& r : runs) groups[{r.temperature, r.water_pressure, r.seed, r.particles}].push_back(&r);
     std::map<std::pair<double, double>, condition_envelope> by_condition;
     for (const auto& [key, g] : groups) {
         std::vector<double> s3, s1p, s1r;
@@ -473,6 +491,13 @@ void judge_lines(finding& f, std::map<Key, std::vector<std::pair<double, seed_sp
                [&](const scored_run& r, const run_measures&) -> std::optional<bool> {
                    if (!known(r.in_band)) return std::nullopt;
                    return r.in_band > 0.5;
+               });
+    count_runs("force chains, stress rotation, velocity and APR localise in the same band",
+               "criteria (deformation, stress, bond breakage, APR) that found the band of E: at least 3",
+               [](const scored_run& r, const run_measures&) { return double(r.band_criteria); },
+               [&](const scored_run& r, const run_measures&) -> std::optional<bool> {
+                   if (r.band_criteria < 0) return std::nullopt;
+                   return r.band_criteria >= 3;
                });
     count_runs("inside the band the void ratio jumps, outside it stays nearly flat",
                "void-ratio change inside the band from O (outside: its magnitude); inside above twice outside",
