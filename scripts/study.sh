@@ -10,7 +10,7 @@
 #   --slurm    submit the runs with sbatch (Snakemake's generic cluster mode; MHBS_SBATCH_ARGS adds
 #              e.g. "--partition=x --account=y"); default: run here on all cores
 #   --out DIR  results folder (default: the config's `out`)
-#   --bin DIR  the biaxial, localization, envelope and mh_properties programs (default: build them in build/)
+#   --bin DIR  the biaxial, localization, envelope, mh_properties and calibration programs (default: build them in build/)
 #   --jobs N   cores here, or jobs in the Slurm queue at once (default: cores here, 50 on Slurm)
 #   --set K=V  override a top-level config key, e.g. --set checkpoint_every=0.005
 #   --unlock   only remove the lock a hard stop (kill -9, reboot) left in the results folder
@@ -43,7 +43,7 @@ bash scripts/install_dependencies.sh snakemake python3-matplotlib
 if [[ -z $bin ]]; then
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
   # The plan needs only mh_properties (the map's equilibrium temperatures).
-  if ((plan)); then targets=(mh_properties); else targets=(biaxial localization envelope mh_properties); fi
+  if ((plan)); then targets=(mh_properties); else targets=(biaxial localization envelope mh_properties calibration); fi
   cmake --build build -j"$(nproc)" --target "${targets[@]}"
   bin=build/examples
 fi
@@ -52,7 +52,7 @@ if ((plan)); then
   exec python3 workflows/study/scripts/study_plan.py "$config" "$root" "${jobs:-$(nproc)}" "${sets[@]}" bin="$bin" \
     ${out:+out="$out"}
 fi
-for p in biaxial localization envelope mh_properties; do
+for p in biaxial localization envelope mh_properties calibration; do
   [[ -x $bin/$p ]] || { echo "study: $bin/$p is missing (see --bin)" >&2; exit 2; }
 done
 

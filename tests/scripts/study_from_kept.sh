@@ -2,7 +2,7 @@
 # A fresh results folder and the tracked kept results of the tiny sweep (tests/study/kept_tiny, made by
 # `scripts/study.sh --set keep=... workflows/study/tiny.yaml`): the study restores every kept job and
 # writes its report without running any program. The programs given are stand-ins that fail if
-# called (mh_properties, which the report asks for the equilibrium line, is the real one); the one job
+# called (mh_properties, which the report asks for the equilibrium line, and calibration, which scores the runs, are the real ones); the one job
 # that was never kept, the deliberate T = 400 K failure, calls its stand-in and fails again.
 #
 # Usage: tests/scripts/study_from_kept.sh BIN_DIR WORK_DIR
@@ -21,6 +21,8 @@ for p in biaxial localization envelope; do
   chmod +x "$work/bin/$p"
 done
 ln -s "$bin/mh_properties" "$work/bin/mh_properties"
+# The report scores the runs with the real calibration program (a reader of the kept files).
+ln -s "$bin/calibration" "$work/bin/calibration"
 # The kept folder is read only: a copy, so that nothing the study does can touch the tracked one.
 cp -r "$kept" "$work/kept"
 out=$work/out
@@ -45,14 +47,24 @@ print(f"| 274 K, 10 MPa (n250-seed1-rate0.0625-calibrated) | 500, 1000 | {e['coh
 EOF
 )
 check "the report's envelope row is the kept fit ($row)" grep -qF "$row" "$out/report.md"
-# The section-10 table reads the band case's softening off its kept summary: 1 - residual / peak q.
-soft=$(python3 - "$kept/runs/n250-seed1-rate0.0625-calibrated/T274K-w10MPa/sigma3_1000kPa/summary.json" <<'EOF'
-import json, sys
-s = json.load(open(sys.argv[1]))
-print(f"{100 * (1 - s['residual_q'] / s['peak_q']):.0f} %")
+# The section-10 scorecard reads the softening of the bonded 1 MPa runs off their kept files:
+# 1 - residual / peak q, the residual the mean q over the second half of the strain (spec section 9;
+# the kept summaries predate it, so it comes from history.csv).
+soft=$(python3 - "$kept/runs" <<'EOF'
+import csv, glob, json, os, sys
+vals = []
+for f in glob.glob(os.path.join(sys.argv[1], "*", "*", "sigma3_1000kPa", "summary.json")):
+    s = json.load(open(f))
+    if not s["bonds_initial"]:
+        continue
+    rows = list(csv.DictReader(open(os.path.join(os.path.dirname(f), "history.csv"))))
+    end = float(rows[-1]["eps_a"])
+    q = [float(r["q"]) for r in rows if float(r["eps_a"]) + 1e-9 >= end / 2]
+    vals.append(1 - sum(q) / len(q) / s["peak_q"])
+print(f"{min(vals):.3g} to {max(vals):.3g} over {len(vals)} runs")
 EOF
 )
-check "the section-10 table gives the band case's softening from its kept summary ($soft)" \
+check "the section-10 scorecard gives the 1 MPa runs' softening from their kept files ($soft)" \
   grep -qE "^\| a peak followed by strain softening \| [^|]* \| $soft \|" "$out/report.md"
 check "the report has its seven figures, the band case's pictures among them" test "$(ls "$out"/report/*.png 2>/dev/null | wc -l)" -eq 7
 check "the report lists the one failed job" grep -qF "T400K-w10MPa/sigma3_1000kPa.log" "$out/report.md"

@@ -1,9 +1,8 @@
-"""Parts of the study report on hand-made inputs: what it reads of spec section 10 from one run
-(section10_measures, on a five-row history whose values are derived by hand below), and when an
+"""Parts of the study report on hand-made inputs (spec section 10's measures are the scorecard's,
+tested in tests/measure/scorecard_test.cpp): when an
 unfinished biaxial job counts as stopped rather than failed (_stopped), how the commits of
 runs are named (commits_line, on this repository's history), when band types agree
 (type_agreement), and the band map's notes on the two phase policies. Exit 1 on a mismatch."""
-import math
 import os
 import subprocess
 import sys
@@ -13,29 +12,7 @@ sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../workflows/study/scripts"))
 import study_report  # noqa: E402
 
-history = {"eps_a": [0, 0.001, 0.002, 0.003, 0.004],
-           "q": [0, 2e6, 3e6, 2e6, 1e6],
-           "eps_v": [0, 0.001, 0.0005, -0.001, -0.002],
-           "bonds_intact": [1000, 990, 900, 850, 840]}
-summary = {"peak_q": 3e6, "eps_a_at_peak": 0.002, "residual_q": 1e6, "final_eps_v": -0.002,
-           "states": "OAB", "states_eps_a": [0, 0.001, 0.002]}
-bands = {"breakage_since_B_in_band": {"E": {"fraction_inside": 0.6, "discs_fraction_inside": 0.2}},
-         "evolution": {"inside": {"void_ratio_start": 0.20, "void_ratio_end": 0.25, "omega_end": 0.3},
-                       "outside": {"void_ratio_start": 0.20, "void_ratio_end": 0.21, "omega_end": -0.05}}}
-m = study_report.section10_measures(history, summary, bands)
-# softening 1 - 1/3; dilation eps_v(peak 0.002) 0.0005 minus the end's -0.002 = 0.0025; broken at A
-# (eps_a 0.001): 1 - 990/1000. Rates between rows (share per unit strain): 10/1000/0.001 = 10, then
-# 90, 50, 10 at 0.0005, 0.0015, 0.0025, 0.0035: largest at 0.0015. q there (linear): 1, 2.5, 2.5,
-# 1.5 MPa; deviations from the means (40; 1.875): (-30, 50, 10, -30) and (-0.875, 0.625, 0.625,
-# -0.375): r = 75 / sqrt(4400 * 1.6875) = 0.870388.
-expected = {"softening": 2 / 3, "dilation_after_peak": 0.0025, "broken_at_A": 0.01, "eps_A": 0.001, "rate_peak_eps": 0.0015,
-            "peak_eps": 0.002, "rate_q_correlation": 75 / math.sqrt(4400 * 1.6875), "in_band": 0.6,
-            "band_discs": 0.2, "void_in": 0.05, "void_out": 0.01, "omega_in": 0.3, "omega_out": -0.05}
-bad = [f"{k}: {m[k]} instead of {v}" for k, v in expected.items()
-       if m[k] is None or not math.isclose(m[k], v, rel_tol=1e-9, abs_tol=1e-12)]
-# Without localization and states, those measures are missing, not zero.
-m2 = study_report.section10_measures(history, {k: v for k, v in summary.items() if k != "states"}, None)
-bad += [f"{k} without data: {m2[k]}" for k in ("broken_at_A", "in_band", "void_in", "omega_out") if m2[k] is not None]
+bad = []
 # Stopped: checkpoints in the run folder and a log that ends in progress lines; failed: no
 # checkpoints (a refused start) or a log that names an error.
 with tempfile.TemporaryDirectory() as d:
@@ -103,7 +80,7 @@ same = writer.signed_sameness([run("s1", 283, "signed"), run("s2", 286, "signed"
 other = writer.signed_sameness([run("s1", 283, "signed"), run("s3", 286, "signed")], {"s1": 1.2, "s3": 4.2})
 bad += [f"signed_sameness: {got!r} lacks {want!r}" for got, want in
         ((same, "have the same peak q (1211.7 kPa)"), (other, "differ")) if want not in got]
-checks = len(expected) + 4 + 3 + 2 + 1 + 1 + 2
+checks = 3 + 2 + 1 + 1 + 2
 for b in bad:
     print("study_report_parts:", b)
 print(f"study_report_parts: {checks - len(bad)} of {checks} checks passed")

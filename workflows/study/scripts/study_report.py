@@ -63,6 +63,21 @@ def read_history(path):
         return {}
 
 
+def decided_residual(summary, history_path):
+    """A summary older than spec section 9's decided residual (no residual_q_std: its residual_q is
+    the mean over the last 2 % of strain) with residual_q recomputed from its history: the mean q over
+    the second half of the strain, as the library's result-folder reader does."""
+    if not summary or "residual_q_std" in summary:
+        return summary
+    h = read_history(history_path)
+    if h and h["eps_a"]:
+        end = h["eps_a"][-1]
+        q = [x for e, x in zip(h["eps_a"], h["q"]) if e + 1e-9 >= end / 2]
+        if q:
+            summary = dict(summary, residual_q=sum(q) / len(q))
+    return summary
+
+
 def _finite(values):
     return [v for v in values if v is not None and math.isfinite(v)]
 
@@ -131,7 +146,8 @@ class Results:
         self.suspect = {}  # run id -> why its numbers cannot be trusted
         for rid in plan.runs:
             if self.status[("biaxial", rid)] == "ok":
-                self.summary[rid] = _load(plan.summary(rid))
+                self.summary[rid] = decided_residual(_load(plan.summary(rid)),
+                                                     os.path.join(plan.runs[rid]["dir"], "history.csv"))
                 why = health(os.path.join(plan.runs[rid]["dir"], "history.csv"), plan.runs[rid]["s3"])
                 if why:
                     self.suspect[rid] = why
@@ -213,75 +229,6 @@ def breakage_rate(h):
             mids.append(0.5 * (e[k] + e[k - 1]))
             rates.append((b[k - 1] - b[k]) / b0 / (e[k] - e[k - 1]))
     return mids, rates
-
-
-def _interpolate(xs, ys, x):
-    for k in range(1, len(xs)):
-        if xs[k] >= x:
-            t = (x - xs[k - 1]) / (xs[k] - xs[k - 1]) if xs[k] > xs[k - 1] else 1.0
-            return ys[k - 1] + t * (ys[k] - ys[k - 1])
-    return ys[-1] if ys else math.nan
-
-
-def _correlation(xs, ys):
-    n = len(xs)
-    if n < 3:
-        return math.nan
-    mx, my = sum(xs) / n, sum(ys) / n
-    sxy = sum((x - mx) * (y - my) for x, y in zip(xs, ys))
-    sxx, syy = sum((x - mx) ** 2 for x in xs), sum((y - my) ** 2 for y in ys)
-    return sxy / math.sqrt(sxx * syy) if sxx > 0 and syy > 0 else math.nan
-
-
-def section10_measures(h, summary, bands):
-    """What one run shows of spec section 10's single-test points, from its history, summary and
-    bands.json (the localization). Missing data give None.
-      softening: 1 - residual q / peak q;  dilation_after_peak: eps_v(peak) - eps_v(end) (dilation
-      negative, so > 0 means the specimen dilated after the peak);
-      broken_at_A, eps_A: share of the bonds broken by state A (initial yield), and where A is;
-      rate_peak_eps / peak_eps: where dN/d eps_a is largest, and where q is;
-      rate_q_correlation: of dN/d eps_a with q at the same strains (does the rate follow the curve);
-      in_band / band_discs: share of the bonds broken since B inside the bands of E, and of E's discs;
-      void_in / void_out: void-ratio change in the circles inside and outside the band;
-      omega_in / omega_out: their pure rotation value at the end (rad)."""
-    m = dict.fromkeys(("softening", "dilation_after_peak", "broken_at_A", "eps_A", "rate_peak_eps", "peak_eps",
-                       "rate_q_correlation", "in_band", "band_discs", "void_in", "void_out", "omega_in", "omega_out"))
-    if summary:
-        m["peak_eps"] = summary.get("eps_a_at_peak")
-        if summary.get("peak_q"):
-            m["softening"] = 1 - summary["residual_q"] / summary["peak_q"]
-    if h and len(h["eps_a"]) > 2:
-        b0 = h["bonds_intact"][0]
-        if summary and m["peak_eps"] is not None and "final_eps_v" in summary:
-            m["dilation_after_peak"] = _interpolate(h["eps_a"], h["eps_v"], m["peak_eps"]) - summary["final_eps_v"]
-        states = dict(zip(summary.get("states", ""), summary.get("states_eps_a", []))) if summary else {}
-        if b0 and "A" in states:
-            m["eps_A"] = states["A"]
-            m["broken_at_A"] = 1 - _interpolate(h["eps_a"], h["bonds_intact"], states["A"]) / b0
-        mids, rates = breakage_rate(h)
-        if rates:
-            m["rate_peak_eps"] = mids[max(range(len(rates)), key=lambda k: rates[k])]
-            m["rate_q_correlation"] = _correlation(rates, [_interpolate(h["eps_a"], h["q"], x) for x in mids])
-    share = (bands or {}).get("breakage_since_B_in_band", {}).get("E")
-    if share:
-        m["in_band"] = share.get("fraction_inside")
-        m["band_discs"] = share.get("discs_fraction_inside")
-    ev = (bands or {}).get("evolution")
-    if ev and "inside" in ev and "outside" in ev:
-        for side, key in (("inside", "in"), ("outside", "out")):
-            m[f"void_{key}"] = ev[side]["void_ratio_end"] - ev[side]["void_ratio_start"]
-            m[f"omega_{key}"] = ev[side]["omega_end"]
-    return m
-
-
-def _verdict(flags):
-    """'agrees (n of m)', 'partly', 'does not' over the cases that were measured (None: not)."""
-    known = [f for f in flags if f is not None]
-    if not known:
-        return "not measured"
-    n = sum(known)
-    word = "agrees" if n == len(known) else "does not" if n == 0 else "partly"
-    return f"{word} ({n} of {len(known)})"
 
 
 def type_agreement(groups):
@@ -581,7 +528,7 @@ class Writer:
                    f"| {_num(j['r2_peak'], '.3f')} | {_num(j['cohesion_residual'], '.1f', 1e-3)} | "
                    f"{_num(j['phi_residual_deg'], '.1f')} | {_num(j['r2_residual'], '.3f')} |")
         self.p("", "Two pressures give an exact line (R2 = 1); the peak is the largest q of the run, the residual "
-               "the mean q over its last 0.02 of axial strain.", "")
+               "the mean q over the second half of its axial strain (spec section 9).", "")
 
     def seed_scatter(self):
         """The same condition and setting on several specimens: how far the seeds differ."""
@@ -692,170 +639,31 @@ class Writer:
             self.fig(fig, f"band_cases_{kind}.png", f"the band cases at C, D and E, {what}")
 
     def against_section_10(self):
-        """Spec section 10, point by point: what the band cases and the envelopes show."""
+        """Spec section 10, point by point: the scorecard of `calibration score` (one implementation,
+        measure/scorecard.hpp) over the finished runs of each policy, with the seed scatter."""
         plan, res = self.plan, self.res
-        rids = sorted((r for r, x in plan.runs.items() if "band" in x["roles"] and r in res.summary),
-                      key=lambda r: (plan.runs[r]["T"], plan.runs[r]["w"]))
-        groups = self.envelopes_over_seeds()
-        if not rids and not groups:
+        by_policy = {}
+        for r in sorted(res.summary):
+            by_policy.setdefault(plan.variant(plan.runs[r]["variant"])["policy"], []).append(r)
+        if not by_policy:
             return
         self.p("### Against spec section 10", "",
-               "Each point of the behaviour the source reports (spec section 10), as the study measures it. "
-               "The band cases are single runs; the envelopes are the mean over their seeds. A verdict's "
-               "threshold is ours and stated in its row; a verdict counts the cases that meet it.", "")
-        self.made_by(rids + [r for g in groups.values() for e in g for r in e["runs"] if r not in rids])
-        if rids:
-            self.section10_runs(rids)
-        if groups:
-            self.p("| condition (seeds) | peak c (kPa): of the order of 1 MPa | residual c (kPa): none (below 100) | "
-                   "peak phi below residual phi (deg) |", "|---|---|---|---|")
-            flags = {"c": [], "r": [], "phi": []}
-            for (v, T, w), g in sorted(groups.items(), key=lambda kv: kv[0][1:]):
-                mean = {k: _seed_stats([res.envelope[e["id"]][k] for e in g])[0]
-                        for k in ("cohesion_peak", "cohesion_residual", "phi_peak_deg", "phi_residual_deg")}
-                seeds = ", ".join(str(plan.runs[e["runs"][0]]["seed"]) for e in g)
-                ok_c = 3e5 <= mean["cohesion_peak"] <= 3e6
-                ok_r = abs(mean["cohesion_residual"]) < 1e5
-                ok_phi = mean["phi_peak_deg"] < mean["phi_residual_deg"]
-                for k, ok in (("c", ok_c), ("r", ok_r), ("phi", ok_phi)):
-                    flags[k].append(ok)
-                self.p(f"| {T:g} K, {w / 1e6:g} MPa{self.vlabel(v)} ({seeds}) | "
-                       f"{_scatter([res.envelope[e['id']]['cohesion_peak'] / 1e3 for e in g], 0)}: "
-                       f"{'yes' if ok_c else 'no'} | "
-                       f"{_scatter([res.envelope[e['id']]['cohesion_residual'] / 1e3 for e in g], 0)}: "
-                       f"{'yes' if ok_r else 'no'} | "
-                       f"{mean['phi_peak_deg']:.1f} against {mean['phi_residual_deg']:.1f}: {'yes' if ok_phi else 'no'} |")
-            self.p(f"| verdict | {_verdict(flags['c'])} | {_verdict(flags['r'])} | {_verdict(flags['phi'])} |", "",
-                   "Of the order of 1 MPa: 0.3-3 MPa. Where one seed's value differs from another's by more than "
-                   "the two conditions differ, the verdict is the mean's, not a result (see the seed scatter).", "")
-            self.trends(groups)
-
-    def section10_runs(self, rids):
-        """The single-test points of spec section 10: a column per band case, the verdict over them,
-        and how many of the study's other bonded runs at the band cases' sigma_3 meet each point."""
-        plan, res = self.plan, self.res
-        s3 = {plan.runs[r]["s3"] for r in rids}
-        others = [r for r, x in plan.runs.items() if r in res.summary and r not in rids and x["s3"] in s3
-                  and res.summary[r].get("bonds_initial")]
-
-        def measures(r):
-            return section10_measures(read_history(os.path.join(plan.runs[r]["dir"], "history.csv")),
-                                      res.summary[r], res.bands.get(r))
-
-        ms = {r: measures(r) for r in rids + others}
-
-        def pct(x, d=1):
-            return _num(x, f".{d}f", 100)
-
-        def known(*xs):
-            return all(x is not None and not (isinstance(x, float) and math.isnan(x)) for x in xs)
-
-        def criteria(r):
-            b = res.main_band(r, "E")
-            return b.get("criteria", 0), b.get("criteria_names", "")
-
-        def a_after_peak(x):
-            return known(x["eps_A"], x["peak_eps"]) and x["eps_A"] > x["peak_eps"]
-
-        def ratio(x):
-            return f" (x{x['in_band'] / x['band_discs']:.1f})" if known(x["in_band"]) and x["band_discs"] else ""
-
-        # (the source says, measured as (threshold), the cell of one run, does the run meet it: True/False/None)
-        rows = [
-            ("a peak followed by strain softening", "1 - residual q / peak q (softening: above 10 %)",
-             lambda x, r: pct(x["softening"], 0) + " %",
-             lambda x, r: x["softening"] > 0.10 if known(x["softening"]) else None),
-            ("with dilatancy", "eps_v at the peak minus at the end (dilated after the peak: above 0)",
-             lambda x, r: pct(x["dilation_after_peak"], 2) + " %",
-             lambda x, r: x["dilation_after_peak"] > 0 if known(x["dilation_after_peak"]) else None),
-            ("dilatancy concentrated in the band; its void ratio jumps after the peak, outside nearly flat",
-             "void-ratio change in the circles inside / outside the band of E, from O (concentrated: inside above "
-             "twice outside)",
-             lambda x, r: f"{_num(x['void_in'], '+.3f')} / {_num(x['void_out'], '+.3f')}",
-             lambda x, r: x["void_in"] > 2 * abs(x["void_out"]) if known(x["void_in"], x["void_out"]) else None),
-            ("little bond breakage before initial yield (A)",
-             "bonds broken by A, and A's axial strain (little: below 5 %; A after the peak is not resolved: the "
-             "protocol looks for A only past its first 5 history rows)",
-             lambda x, r: pct(x["broken_at_A"]) + f" % at {pct(x['eps_A'], 2)} %" +
-             (" (after the peak: not resolved)" if a_after_peak(x) else ""),
-             lambda x, r: x["broken_at_A"] < 0.05 if known(x["broken_at_A"]) and not a_after_peak(x) else None),
-            ("dN/d eps_a largest just before the peak q",
-             "axial strain of the largest rate / of the peak (%; just before: at most 0.2 % of strain before it, "
-             "not after)",
-             lambda x, r: f"{pct(x['rate_peak_eps'], 2)} / {pct(x['peak_eps'], 2)}",
-             lambda x, r: (-0.002 <= x["rate_peak_eps"] - x["peak_eps"] <= 0.0002
-                           if known(x["rate_peak_eps"], x["peak_eps"]) else None)),
-            ("and follows the shape of the stress-strain curve",
-             "correlation of dN/d eps_a with q over the test (follows: above 0.5)",
-             lambda x, r: _num(x["rate_q_correlation"], ".2f"),
-             lambda x, r: x["rate_q_correlation"] > 0.5 if known(x["rate_q_correlation"]) else None),
-            ("then a distinct band holds the great majority of the later breakage",
-             "bonds broken since B inside the bands of E / the share of E's discs those bands hold, and their "
-             "ratio (majority: above 50 %)",
-             lambda x, r: f"{pct(x['in_band'], 0)} / {pct(x['band_discs'], 0)} %" + ratio(x),
-             lambda x, r: x["in_band"] > 0.5 if known(x["in_band"]) else None),
-            ("force chains, stress rotation, velocity and APR localise in the same band",
-             "criteria (of deformation, stress, bond breakage, APR) that found the band of E, since O (same band: "
-             "at least 3)",
-             lambda x, r: (lambda c: f"{c[0]} ({c[1]})" if c[0] else "none")(criteria(r)),
-             lambda x, r: criteria(r)[0] >= 3 if r in res.bands else None),
-            ("the pure rotation value keeps growing in the band, outside nearly flat",
-             "Omega at E in the circles inside / outside the band (rad; inside above twice outside)",
-             lambda x, r: f"{_num(x['omega_in'], '+.3f')} / {_num(x['omega_out'], '+.3f')}",
-             lambda x, r: abs(x["omega_in"]) > 2 * abs(x["omega_out"]) if known(x["omega_in"], x["omega_out"]) else None),
-        ]
-        sizes = ", ".join(f"{n:,}" for n in sorted({plan.runs[r]["particles"] for r in others}))
-        other_head = f" | the other bonded runs at {', '.join(f'{x / 1e3:g}' for x in sorted(s3))} kPa ({sizes} discs)" \
-            if others else ""
-        self.p("| the source (spec section 10) | measured as | " + " | ".join(_label(plan.runs[r]) for r in rids) +
-               " | verdict (the band cases)" + other_head + " |",
-               "|---|---|" + "---|" * len(rids) + "---|" + ("---|" if others else ""))
-        for says, how, cell, ok in rows:
-            flags = [ok(ms[r], r) for r in rids]
-            line = f"| {says} | {how} | " + " | ".join(cell(ms[r], r) for r in rids) + f" | {_verdict(flags)} |"
-            if others:
-                of = [f for f in (ok(ms[r], r) for r in others) if f is not None]
-                line += f" {sum(of)} of {len(of)} meet it |" if of else " not measured |"
-            self.p(line)
-        self.p(f"| at the peak a criss-cross pattern of breakage | not measured by a number: the breakage pictures "
-               f"(above) are at {', '.join(plan.band_states)}, after the peak | " + " | ".join("-" for _ in rids) +
-               " | not measured |" + (" - |" if others else ""), "")
-
-    def trends(self, groups):
-        """The source's premise (spec section 5): the bonds weaken as T rises and as sigma_w falls, so
-        the peak cohesion should fall with T and rise with sigma_w. Each line: the seed means along
-        one axis; against the largest half range of the seeds anywhere, the scatter."""
-        res = self.res
-        half = max((_seed_stats([res.envelope[e["id"]]["cohesion_peak"] for e in g])[1]
-                    for g in groups.values() if len(g) > 1), default=None)
-        rows = []
-        for setting in sorted({k[0] for k in groups}):
-            for fixed, axis, want, says in (("w", "T", -1, "falls as T rises"), ("T", "w", +1, "rises with sigma_w")):
-                lines = {}
-                for (v, T, w), g in groups.items():
-                    if v == setting:
-                        c = {"T": T, "w": w}
-                        lines.setdefault(c[fixed], []).append(
-                            (c[axis], _seed_stats([res.envelope[e["id"]]["cohesion_peak"] for e in g])[0]))
-                for at, pts in sorted(lines.items()):
-                    if len(pts) < 2:
-                        continue
-                    pts.sort()
-                    steps = [want * (b[1] - a[1]) for a, b in zip(pts, pts[1:])]
-                    unit = (lambda x: f"{x:g} K") if axis == "T" else (lambda x: f"{x / 1e6:g} MPa")
-                    at_txt = f"{at / 1e6:g} MPa" if fixed == "w" else f"{at:g} K"
-                    change = want * (pts[-1][1] - pts[0][1])
-                    word = ("agrees" if all(x > 0 for x in steps) else "partly" if change > 0 else "does not")
-                    if half is not None and abs(pts[-1][1] - pts[0][1]) <= 2 * half:
-                        word += ", within the seed scatter"
-                    rows.append(f"| peak c {says} (at {at_txt}{', ' + setting if self.multi else ''}) | " +
-                                ", ".join(f"{unit(x)}: {c / 1e3:.0f}" for x, c in pts) + f" | {word} |")
-        if not rows:
-            return
-        self.p("| the source's premise (bonds weaken as T rises, strengthen with sigma_w) | peak c (kPa), seed means | "
-               "verdict |", "|---|---|---|", *rows, "",
-               "Within the seed scatter: the change from end to end is at most twice the largest half range of "
-               f"peak c over the seeds ({_num(half, '.0f', 1e-3)} kPa); such a trend is not shown by these runs.", "")
+               "Each finding of the source (spec section 10) as the study measures it: the scorecard of "
+               "`calibration score` over the finished runs of each policy (envelopes: a Mohr-Coulomb fit per "
+               "condition and specimen, then the seed means and half ranges; single tests: the bonded runs at "
+               "1 MPa). A threshold is ours and stated in its row; a verdict counts the cases that meet it.", "")
+        prog = os.path.join(plan.bin, "calibration")
+        for policy, rids in by_policy.items():
+            self.made_by(rids)
+            if len(by_policy) > 1:
+                self.p(f"Policy `{policy}` ({len(rids)} runs):", "")
+            try:
+                out = subprocess.run([prog, "score"] + [plan.runs[r]["dir"] for r in rids], capture_output=True,
+                                     text=True, check=True).stdout
+            except (OSError, subprocess.CalledProcessError) as e:
+                self.p(f"The scorecard could not be made ({prog}: {getattr(e, 'stderr', '') or e}).", "")
+                continue
+            self.p(out.rstrip("\n"), "")
 
     def failure_modes(self):
         plan, res = self.plan, self.res
