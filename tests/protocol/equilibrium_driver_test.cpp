@@ -337,3 +337,35 @@ TEST_CASE("an affine move reaches the same equilibrium as a platen move, after s
     CHECK(std::abs(a.q - b.q) / a.q < 0.0047);
     CHECK(affine.relax_steps() < platen.relax_steps());
 }
+
+TEST_CASE("a hold records when its unbalanced ratio first fell below 1e-2, 1e-3 and the tolerance",
+          "[protocol][equilibrium]") {
+    // Checks every 10 steps (check_every), tolerance 1e-4. Measured ratios at steps 10, 20, 30, 40:
+    // 5e-2, 8e-3, 5e-4, 9e-5 -> below 1e-2 first at step 20, below 1e-3 at 30, below 1e-4 at 40,
+    // where the hold ends (sides within their bound throughout).
+    p::equilibrium_settings s;
+    s.tolerance = 1e-4;
+    s.check_every = 10;
+    p::equilibrium_increment inc;
+    inc.start(0.0, 1e-6, 0.0, 1e-3);
+    const double ratios[] = {5e-2, 8e-3, 5e-4, 9e-5};
+    int check = 0;
+    auto measure = [&] {
+        p::equilibrium_error e;
+        e.unbalanced = ratios[check++];
+        e.sides = 0;
+        return e;
+    };
+    p::equilibrium_error e;
+    bool capped = false;
+    int steps = 0;
+    while (!inc.hold_step(s, measure, e, capped)) ++steps;
+    CHECK(steps + 1 == 40);
+    CHECK(inc.first_below[0] == 20);
+    CHECK(inc.first_below[1] == 30);
+    CHECK(inc.first_below[2] == 40);
+    CHECK_FALSE(capped);
+    // A new increment starts its record afresh.
+    inc.start(1e-6, 2e-6, 1.0, 1e-3);
+    CHECK(inc.first_below[0] == 0);
+}

@@ -287,13 +287,15 @@ private:
             increments_ = std::make_unique<io::csv_log>(
                 dir_ + "/increments.csv",
                 std::vector<std::string>{"eps_begin", "eps_end", "step_begin", "move_steps", "relax_steps", "broken",
-                                         "unbalanced_ratio", "side_unbalance", "capped"});
+                                         "unbalanced_ratio", "side_unbalance", "capped", "steps_below_1e-2",
+                                         "steps_below_1e-3", "steps_below_tolerance"});
     }
 
     void write_increment(const increment_record& r) {
         if (!increments_) return;
         increments_->row({r.eps_begin, r.eps_end, double(r.step_begin), double(r.move_steps), double(r.relax_steps),
-                          double(r.broken), r.error.unbalanced, r.error.sides, double(r.capped)});
+                          double(r.broken), r.error.unbalanced, r.error.sides, double(r.capped),
+                          double(r.steps_below[0]), double(r.steps_below[1]), double(r.steps_below[2])});
     }
 
     void write_row(const biaxial_sample& m) {

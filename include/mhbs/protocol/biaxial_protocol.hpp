@@ -655,6 +655,7 @@ private:
         r.eps_end = eps_of(sim, h0);
         r.step_begin = sh.increment_step0;
         r.relax_steps = inc.relax_steps;
+        r.steps_below = inc.first_below;
         r.move_steps = sim.step_count() - sh.increment_step0 - inc.relax_steps;
         r.broken = std::int64_t(sim.bonds().broken_total()) - sh.increment_broken0;
         r.capped = capped ? 1 : 0;

@@ -42,7 +42,7 @@ struct checkpoint_settings {
     }
 };
 
-inline constexpr std::uint32_t checkpoint_format = 1;
+inline constexpr std::uint32_t checkpoint_format = 2;  // 2: the holds record their decay (loading.hpp)
 inline constexpr std::string_view checkpoint_magic = "mhbs-checkpoint";
 
 struct checkpoint_file {

@@ -17,6 +17,7 @@
 // reported (increments.csv, summary.json), never passed silently.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -118,6 +119,9 @@ struct equilibrium_increment {
     double x_begin = 0, x_end = 0, time0 = 0, duration = 0;
     bool moving = false, done = true;
     std::int64_t relax_steps = 0;
+    // Holding steps at the first check whose unbalanced ratio was below 1e-2, 1e-3 and the tolerance
+    // (0: not yet): how the ratio decays in a hold, and whether the sides are what it waits for.
+    std::array<std::int64_t, 3> first_below{};
 
     void start(double x_now, double x_target, double time, double mean_speed) noexcept {
         x_begin = x_now;
@@ -127,6 +131,7 @@ struct equilibrium_increment {
         moving = duration > 0;
         done = false;
         relax_steps = 0;
+        first_below = {};
     }
 
     /// Velocity of x over the step [time, time + dt]. The step that ends the move lands x on x_end
@@ -151,6 +156,9 @@ struct equilibrium_increment {
         capped = relax_steps >= s.max_relax_steps;
         if (relax_steps % s.check_every != 0 && !capped) return false;
         error = measure();
+        const std::array<double, 3> marks{1.0e-2, 1.0e-3, s.tolerance};
+        for (std::size_t k = 0; k < marks.size(); ++k)
+            if (first_below[k] == 0 && error.unbalanced < marks[k]) first_below[k] = relax_steps;
         if (!error.within(s) && !capped) return false;
         capped = capped && !error.within(s);
         done = true;
@@ -159,7 +167,7 @@ struct equilibrium_increment {
 
     template <class Ar>
     void serialize(Ar& ar) {
-        ar(x_begin)(x_end)(time0)(duration)(moving)(done)(relax_steps);
+        ar(x_begin)(x_end)(time0)(duration)(moving)(done)(relax_steps)(first_below);
     }
 };
 
@@ -171,10 +179,11 @@ struct increment_record {
     equilibrium_error error{};
     std::int64_t capped = 0;  // 1: the relaxation hit max_relax_steps (an integer: checkpoints copy this record
                               // as bytes, and a bool would leave padding of undefined value)
+    std::array<std::int64_t, 3> steps_below{};  // equilibrium_increment::first_below at the end of the hold
 
     template <class Ar>
     void serialize(Ar& ar) {
-        ar(eps_begin)(eps_end)(step_begin)(move_steps)(relax_steps)(broken)(capped)(error);
+        ar(eps_begin)(eps_end)(step_begin)(move_steps)(relax_steps)(broken)(capped)(error)(steps_below);
     }
 };
 
