@@ -3,7 +3,9 @@
 // the DIRs (summary.json, history.csv, localization/bands.json) and prints the scorecard of the
 // source's findings (spec section 10; measure/scorecard.hpp): each finding with its measure and
 // threshold, the values with the seed scatter, and the verdict.
+#include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -46,6 +48,35 @@ std::string verdict_header(const std::vector<m::finding>& findings) {
     return h + "\n" + rule + "\n";
 }
 
+/// The runs of every folder at or below `dirs`, all of one candidate (else a usage error naming two).
+std::vector<m::scored_run> read_candidate(const std::vector<std::string>& dirs) {
+    std::vector<m::scored_run> runs;
+    for (const auto& d : m::find_run_folders(dirs)) runs.push_back(m::read_scored_run(d));
+    if (runs.empty()) throw mhbs::invalid_parameter("result folder", fmt::format("no summary.json at or below '{}'", dirs.front()));
+    // One candidate at a time: its fits would mix another's runs of the same seed and condition.
+    for (const auto& r : runs)
+        if (r.settings != runs.front().settings)
+            throw mhbs_examples::usage_error(fmt::format(
+                "the folders hold runs of two candidates, score them apart:\n  {}: {}\n  {}: {}", runs.front().dir,
+                runs.front().settings, r.dir, r.settings));
+    return runs;
+}
+
+/// "NAME=DIR,DIR,...": a candidate's label and its folders.
+std::pair<std::string, std::vector<std::string>> labelled_folders(const std::string& word) {
+    const auto eq = word.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == word.size())
+        throw mhbs_examples::usage_error(fmt::format("compare takes NAME=DIR[,DIR...], got '{}'", word));
+    std::vector<std::string> dirs;
+    std::size_t at = eq + 1;
+    while (at <= word.size()) {
+        const auto comma = std::min(word.find(',', at), word.size());
+        if (comma > at) dirs.push_back(word.substr(at, comma - at));
+        at = comma + 1;
+    }
+    return {word.substr(0, eq), dirs};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -60,7 +91,8 @@ int main(int argc, char** argv) {
             "--confining. Each row: the finding, how it is measured with its threshold, the values, the verdict\n"
             "(met, partly, not met, within the seed scatter, not measured) with the cases that meet it. All runs\n"
             "must be of one candidate (the bond law's choices and the phase policy); a seed at another size is\n"
-            "another specimen.",
+            "another specimen. `compare NAME=DIR,DIR... NAME=...` scores each candidate and prints one row of\n"
+            "verdicts per candidate under one header.",
             {{"table", "findings|envelopes|verdicts|header",
               "findings: the scorecard (default); envelopes: c and phi per condition; verdicts: one row of verdicts "
               "(--label) to set beside other candidates; header: the header of those rows",
@@ -68,31 +100,36 @@ int main(int argc, char** argv) {
              {"label", "NAME", "the first cell of --table verdicts (default: the first DIR)", false},
              {"confining", "Pa", "sigma_3' of the single-test findings (default 1e6)", false},
              {"out", "FILE", "also write the table to FILE", false}},
-            "score DIR [DIR...]");
+            "score DIR [DIR...] | compare NAME=DIR[,DIR...] [NAME=...]");
         args.parse(argc, argv);
         if (args.help()) {
             fmt::print("{}", args.usage());
             return 0;
         }
         std::vector<std::string> dirs = args.operands();
-        if (dirs.empty() || dirs.front() != "score")
-            throw mhbs_examples::usage_error("the first word must be 'score' (see --help)");
+        if (dirs.empty() || (dirs.front() != "score" && dirs.front() != "compare"))
+            throw mhbs_examples::usage_error("the first word must be 'score' or 'compare' (see --help)");
+        const bool compare = dirs.front() == "compare";
         dirs.erase(dirs.begin());
-        if (dirs.empty()) throw mhbs_examples::usage_error("give one result folder or more after 'score'");
-        const std::string table = args.choice("table", {"findings", "envelopes", "verdicts", "header"});
+        if (dirs.empty()) throw mhbs_examples::usage_error(compare ? "give NAME=DIR[,DIR...] after 'compare'"
+                                                                   : "give one result folder or more after 'score'");
         const double confining = args.number("confining", 1.0e6);
         mhbs::require_in_closed("--confining", confining, 1.0e4, 1.0e8, " (Pa)");
-        std::vector<m::scored_run> runs;
-        for (const auto& d : m::find_run_folders(dirs)) runs.push_back(m::read_scored_run(d));
-        if (runs.empty()) throw mhbs::invalid_parameter("result folder", fmt::format("no summary.json at or below '{}'", dirs.front()));
-        // One candidate at a time: its fits would mix another's runs of the same seed and condition.
-        for (const auto& r : runs)
-            if (r.settings != runs.front().settings)
-                throw mhbs_examples::usage_error(fmt::format(
-                    "the folders hold runs of two candidates, score them apart:\n  {}: {}\n  {}: {}", runs.front().dir,
-                    runs.front().settings, r.dir, r.settings));
-        const auto findings = m::score(runs, confining);
         std::string text;
+        if (compare) {
+            for (const auto& word : dirs) {
+                const auto [label, folders] = labelled_folders(word);
+                const auto findings = m::score(read_candidate(folders), confining);
+                if (text.empty()) text = verdict_header(findings);
+                text += verdict_row(label, findings);
+            }
+            fmt::print("{}", text);
+            if (args.has("out")) mhbs::io::write_file_atomically(args.text("out", ""), text);
+            return 0;
+        }
+        const std::string table = args.choice("table", {"findings", "envelopes", "verdicts", "header"});
+        const auto runs = read_candidate(dirs);
+        const auto findings = m::score(runs, confining);
         if (table == "findings") text = m::scorecard_markdown(findings);
         if (table == "envelopes") text = envelope_table(m::fit_envelopes(runs));
         if (table == "verdicts") text = verdict_row(args.text("label", dirs.front()), findings);

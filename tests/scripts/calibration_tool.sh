@@ -60,6 +60,17 @@ grep -q "^| 274 K / 10 MPa | 1 | 354 | 19.5 | 0 | 30.0 |" "$dir/env.md" || fail 
 "$tool" score --table verdicts --label today "$dir/a" | grep -q "^| today | not met (0 of 1) | met (1 of 1) | met (1 of 1) |" ||
   fail "verdict row: $("$tool" score --table verdicts --label today "$dir/a")"
 
+run b/T274/s1000 274 1.0e7 1.0e6 1 2000 2000
+sed -i 's/"seed": 1}/"seed": 1, "phase": "signed"}/' "$dir/b/T274/s1000/summary.json"
+# compare: one header (its rule line aside), one row per candidate (b holds one run, no envelope: its
+# envelope rows are not measured).
+"$tool" compare "today=$dir/a" "other=$dir/b" >"$dir/compare.md" 2>&1 || fail "compare: $(cat "$dir/compare.md")"
+[[ $(grep -c '^| ' "$dir/compare.md") == 3 ]] && grep -q "^| candidate | a significant peak cohesion" "$dir/compare.md" &&
+  grep -q "^| today | not met (0 of 1) |" "$dir/compare.md" && grep -q "^| other | not measured | not measured |" "$dir/compare.md" ||
+  fail "compare table: $(cat "$dir/compare.md")"
+"$tool" compare "$dir/a" >"$dir/compare_bad.txt" 2>&1
+(($? == 2)) && grep -q "NAME=DIR" "$dir/compare_bad.txt" || fail "compare without a name was not refused: $(cat "$dir/compare_bad.txt")"
+
 # Refusals, each with exit code 2 and the bad value named.
 "$tool" "$dir/a" >"$dir/no_score.txt" 2>&1
 (($? == 2)) && grep -q "'score'" "$dir/no_score.txt" || fail "a missing 'score' was not refused: $(cat "$dir/no_score.txt")"
@@ -67,8 +78,6 @@ grep -q "^| 274 K / 10 MPa | 1 | 354 | 19.5 | 0 | 30.0 |" "$dir/env.md" || fail 
 (($? == 2)) && grep -q "missing" "$dir/missing.txt" || fail "a missing folder was not refused by name: $(cat "$dir/missing.txt")"
 "$tool" score --table all "$dir/a" >"$dir/table.txt" 2>&1
 (($? == 2)) && grep -q "got 'all'" "$dir/table.txt" || fail "--table all was not refused: $(cat "$dir/table.txt")"
-run b/T274/s1000 274 1.0e7 1.0e6 1 2000 2000
-sed -i 's/"seed": 1}/"seed": 1, "phase": "signed"}/' "$dir/b/T274/s1000/summary.json"
 "$tool" score "$dir/a" "$dir/b" >"$dir/mixed.txt" 2>&1
 (($? == 2)) && grep -q "two candidates" "$dir/mixed.txt" && grep -q "phase signed" "$dir/mixed.txt" ||
   fail "runs of two candidates were not refused: $(cat "$dir/mixed.txt")"
