@@ -45,7 +45,7 @@ struct scored_run {
     std::vector<double> states_eps_a;
     // From localization/bands.json (absent: type -1, NaN).
     int band_type = -1;
-    int band_criteria = -1;  // how many of the four criteria found the band of E that the most found
+    int band_criteria = -1;  // how many of the four criteria found the band that the most found
     double in_band = scorecard_nan, void_in = scorecard_nan, void_out = scorecard_nan;
     double omega_in = scorecard_nan, omega_out = scorecard_nan;
 };
@@ -169,16 +169,17 @@ namespace detail {
     const std::string bands_file = dir + "/localization/bands.json";
     if (std::filesystem::exists(bands_file)) {
         const std::string b = detail::read_text(bands_file);
-        // The band type at E, or at the latest state analysed before it.
+        // The band at E, or at the latest state analysed before it (a screen to 6 % ends at D).
         for (const char* state : {"E", "D", "C"})
             if (const auto t = json_number(b, fmt::format("results.{}.since_O.average.type", state))) {
                 r.band_type = int(*t);
+                for (int k = 1; k <= 9; ++k)
+                    if (const auto c = json_number(b, fmt::format("results.{}.since_O.average.band_{}.criteria", state, k)))
+                        r.band_criteria = std::max(r.band_criteria, int(*c));
+                r.in_band = json_number(b, fmt::format("breakage_since_B_in_band.{}.fraction_inside", state))
+                                .value_or(scorecard_nan);
                 break;
             }
-        for (int k = 1; k <= 9; ++k)
-            if (const auto c = json_number(b, fmt::format("results.E.since_O.average.band_{}.criteria", k)))
-                r.band_criteria = std::max(r.band_criteria, int(*c));
-        r.in_band = json_number(b, "breakage_since_B_in_band.E.fraction_inside").value_or(scorecard_nan);
         const auto vi0 = json_number(b, "evolution.inside.void_ratio_start"), vi1 = json_number(b, "evolution.inside.void_ratio_end");
         const auto vo0 = json_number(b, "evolution.outside.void_ratio_start"), vo1 = json_number(b, "evolution.outside.void_ratio_end");
         if (vi0 && vi1) r.void_in = *vi1 - *vi0;
@@ -486,14 +487,14 @@ void judge_lines(finding& f, std::map<Key, std::vector<std::pair<double, seed_sp
                    return m.rate_q_correlation > 0.5;
                });
     count_runs("the great majority of the later breakage in the band",
-               "share of the bonds broken since B inside the bands of E: above 0.5",
+               "share of the bonds broken since B inside the bands of E (else the latest state): above 0.5",
                [](const scored_run& r, const run_measures&) { return r.in_band; },
                [&](const scored_run& r, const run_measures&) -> std::optional<bool> {
                    if (!known(r.in_band)) return std::nullopt;
                    return r.in_band > 0.5;
                });
     count_runs("force chains, stress rotation, velocity and APR localise in the same band",
-               "criteria (deformation, stress, bond breakage, APR) that found the band of E: at least 3",
+               "criteria (deformation, stress, bond breakage, APR) that found the band of E (else the latest state): at least 3",
                [](const scored_run& r, const run_measures&) { return double(r.band_criteria); },
                [&](const scored_run& r, const run_measures&) -> std::optional<bool> {
                    if (r.band_criteria < 0) return std::nullopt;
