@@ -4,6 +4,9 @@
 // source's findings (spec section 10; measure/scorecard.hpp): each finding with its measure and
 // threshold, the values with the seed scatter, and the verdict.
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,6 +34,50 @@ std::string envelope_table(const std::vector<m::condition_envelope>& envs) {
                          m::detail::with_scatter(m::spread(e.phi_peak), 1, 1),
                          m::detail::with_scatter(m::spread(e.c_residual), 1e-3, 0),
                          m::detail::with_scatter(m::spread(e.phi_residual), 1, 1));
+    }
+    return t;
+}
+
+/// Per condition and sigma_3': the seeds' peak q and where it came (the bonded cascade: at most 0.1 %
+/// of strain after the largest breakage rate; else a later maximum), the residual, and the share of
+/// the bonds broken before shear (by the consolidation, where bonds formed first) and by the end.
+std::string points_table(const std::vector<m::scored_run>& runs) {
+    std::map<std::tuple<double, double, double>, std::vector<const m::scored_run*>> groups;
+    for (const auto& r : runs) groups[{r.temperature, r.water_pressure, r.confining}].push_back(&r);
+    std::string t =
+        "| condition | sigma_3' (kPa) | seeds | peak q (kPa) | peak at (%) | the peak is | residual q (kPa) | "
+        "broken before shear (%) | broken at the end (%) |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& [key, g] : groups) {
+        std::vector<double> peak, at, residual, before, end;
+        std::string seeds;
+        int cascade = 0;
+        for (const auto* r : g) {
+            seeds += (seeds.empty() ? "" : ", ") + std::to_string(r->seed);
+            peak.push_back(r->peak_q);
+            at.push_back(100 * r->eps_a_at_peak);
+            residual.push_back(r->residual_q);
+            const double b0 = double(r->bonds_initial);
+            if (b0 > 0 && !r->intact.empty()) {
+                before.push_back(100 * (1 - r->intact.front() / b0));
+                end.push_back(100 * (1 - r->intact.back() / b0));
+            }
+            const auto mr = m::measure_run(*r);
+            cascade += std::isfinite(mr.rate_peak_eps) && r->eps_a_at_peak <= mr.rate_peak_eps + 0.001;
+        }
+        const auto range = [](const std::vector<double>& v) {
+            if (v.empty()) return std::string("-");
+            const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+            return *lo == *hi ? fmt::format("{:.2f}", *lo) : fmt::format("{:.2f}-{:.2f}", *lo, *hi);
+        };
+        const std::string kind = before.empty()       ? "unbonded"
+                                 : cascade == int(g.size()) ? "the bonded cascade"
+                                 : cascade == 0             ? "a later maximum"
+                                                            : fmt::format("the cascade in {} of {}", cascade, g.size());
+        t += fmt::format("| {} | {:g} | {} | {} | {} | {} | {} | {} | {} |\n",
+                         m::detail::condition_name(std::get<0>(key), std::get<1>(key)), std::get<2>(key) / 1e3, seeds,
+                         m::detail::with_scatter(m::spread(peak), 1e-3, 0), range(at), kind,
+                         m::detail::with_scatter(m::spread(residual), 1e-3, 0),
+                         m::detail::with_scatter(m::spread(before), 1, 1), m::detail::with_scatter(m::spread(end), 1, 0));
     }
     return t;
 }
@@ -93,8 +140,10 @@ int main(int argc, char** argv) {
             "must be of one candidate (the bond law's choices and the phase policy); a seed at another size is\n"
             "another specimen. `compare NAME=DIR,DIR... NAME=...` scores each candidate and prints one row of\n"
             "verdicts per candidate under one header.",
-            {{"table", "findings|envelopes|verdicts|header",
-              "findings: the scorecard (default); envelopes: c and phi per condition; verdicts: one row of verdicts "
+            {{"table", "findings|envelopes|points|verdicts|header",
+              "findings: the scorecard (default); envelopes: c and phi per condition; points: per condition and "
+              "sigma_3', the peak (the bonded cascade or a later maximum), residual and bonds broken before shear "
+              "and by the end; verdicts: one row of verdicts "
               "(--label) to set beside other candidates; header: the header of those rows",
               false},
              {"label", "NAME", "the first cell of --table verdicts (default: the first DIR)", false},
@@ -127,11 +176,12 @@ int main(int argc, char** argv) {
             if (args.has("out")) mhbs::io::write_file_atomically(args.text("out", ""), text);
             return 0;
         }
-        const std::string table = args.choice("table", {"findings", "envelopes", "verdicts", "header"});
+        const std::string table = args.choice("table", {"findings", "envelopes", "points", "verdicts", "header"});
         const auto runs = read_candidate(dirs);
         const auto findings = m::score(runs, confining);
         if (table == "findings") text = m::scorecard_markdown(findings);
         if (table == "envelopes") text = envelope_table(m::fit_envelopes(runs));
+        if (table == "points") text = points_table(runs);
         if (table == "verdicts") text = verdict_row(args.text("label", dirs.front()), findings);
         if (table == "header") text = verdict_header(findings);
         fmt::print("{}", text);

@@ -57,6 +57,10 @@ grep -q "^| shear-tension-dominated specimens form band types 1 and 2.* | met (1
   fail "band type against mode: $(cat "$dir/score.md")"
 "$tool" score --table envelopes "$dir/a" >"$dir/env.md" 2>&1 || fail "envelopes: $(cat "$dir/env.md")"
 grep -q "^| 274 K / 10 MPa | 1 | 354 | 19.5 | 0 | 30.0 |" "$dir/env.md" || fail "envelope table: $(cat "$dir/env.md")"
+# points: each run's peak at 1 % comes after its largest breakage rate (between 0 and 1 %, midpoint
+# 0.5 %), so it is a later maximum; no bond broke before shear, 500 of 1000 by the end.
+"$tool" score --table points "$dir/a" | grep -q "^| 274 K / 10 MPa | 1000 | 1 | 2000 | 1.00 | a later maximum | 2000 | 0.0 | 50 |" ||
+  fail "points table: $("$tool" score --table points "$dir/a")"
 "$tool" score --table verdicts --label today "$dir/a" | grep -q "^| today | not met (0 of 1) | met (1 of 1) | met (1 of 1) |" ||
   fail "verdict row: $("$tool" score --table verdicts --label today "$dir/a")"
 

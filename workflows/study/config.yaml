@@ -21,7 +21,7 @@ seeds: [1]                   # --seed
 strain_rates: [0.0625]       # --strain-rate (1/s); or instead `loadings`: named option sets, e.g.
                              #   loadings: {small_increments: {loading: equilibrium, strain-increment: 2.5e-5, ...}}
 max_strain: 0.15             # --max-strain; E (10 %) needs at least 0.10
-policies:                    # named sets of biaxial options (the bond law's open choices, phase policy)
+policies:                    # named sets of biaxial options (the bond law's open choices, phase policy; `no-bonds: true`: a flag)
   calibrated: {phase: paper, post-failure: stiff_debris, thickness: bridge, bond-order: consolidate_then_bond}
 envelopes:                   # one Mohr-Coulomb fit per (T, sigma_w) over these confining pressures
   confining: [5.0e+5, 1.0e+6, 2.0e+6]

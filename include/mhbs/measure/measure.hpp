@@ -17,5 +17,6 @@
 #include "mhbs/measure/residual_strength.hpp"
 #include "mhbs/measure/result_folder.hpp"
 #include "mhbs/measure/scalar_field.hpp"
+#include "mhbs/measure/scorecard.hpp"
 #include "mhbs/measure/shear_band.hpp"
 #include "mhbs/measure/strength_envelope.hpp"

@@ -97,7 +97,7 @@ class Plan:
             options = {"particles": str(int(n)), "seed": str(int(seed)), **lopts,
                        "max-strain": fmt(self.config.get("max_strain", 0.15))}
             for k, x in (popts or {}).items():
-                options[str(k)] = str(x)
+                options[str(k)] = "" if x is True else str(x)  # `true`: a flag (no-bonds: true)
             v = {"name": name, "particles": int(n), "seed": int(seed), "loading": lname,
                  "loading_options": dict(lopts), "policy": pname, "options": options, "map_only": map_only}
             self._variant_by_name[name] = v
@@ -129,7 +129,7 @@ class Plan:
         if r is None:
             args = []
             for k, v in variant["options"].items():
-                args += [f"--{k}", v]
+                args += [f"--{k}"] + ([v] if v != "" else [])
             args += ["--temperature", fmt(T), "--water-pressure", fmt(w), "--confining", fmt(s3)]
             r = {"id": rid, "variant": variant["name"], "condition": cond, "T": num(T), "w": num(w),
                  "particles": variant["particles"], "seed": variant["seed"],
