@@ -81,12 +81,14 @@ std::string describe_settings(const std::string& dir, const std::string& text) {
         const std::string move = m::json_string(text, "inputs.move").value_or(command_option(dir, "--move"));
         // The move's speed is named where it is not the default (0.0625 1/s).
         const double platen_rate = m::json_number(text, "inputs.platen_rate").value_or(0.0625);
-        return fmt::format("equilibrium, tolerance {:g}, increment {:g}{}{}{}",
+        const double quiet_share = m::json_number(text, "inputs.quiet_share").value_or(1.0e-4);
+        return fmt::format("equilibrium, tolerance {:g}, increment {:g}{}{}{}{}",
                            m::json_number(text, "inputs.tolerance").value_or(NAN),
                            m::json_number(text, "inputs.strain_increment").value_or(NAN),
                            max_increment > 0 ? fmt::format(" to {:g}", max_increment) : "",
                            move == "affine" ? ", affine" : "",
-                           platen_rate != 0.0625 ? fmt::format(", moves at {:g} 1/s", platen_rate) : "");
+                           platen_rate != 0.0625 ? fmt::format(", moves at {:g} 1/s", platen_rate) : "",
+                           quiet_share != 1.0e-4 ? fmt::format(", quiet share {:g}", quiet_share) : "");
     }
     return fmt::format("constant rate {:g} 1/s", m::json_number(text, "inputs.strain_rate").value_or(NAN));
 }

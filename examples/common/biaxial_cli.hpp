@@ -49,6 +49,10 @@ inline arguments make_arguments() {
             {"move", "platen|affine",
              "equilibrium loading: a move drives the top platen alone (default), or the platen and an affine "
              "vertical velocity field through the specimen", false},
+            {"quiet-share", "f",
+             "equilibrium loading: an increment is quiet (the next may double) when fewer bonds broke in it than "
+             "this share of those formed, and at most none when that is below one bond (0 <= f < 1; default 1e-4)",
+             false},
             {"max-relax-steps", "N",
              "equilibrium loading: step cap of one relaxation, reported when reached (1 to 1e9; default 200000)", false},
             {"max-strain", "eps", "axial strain at which shearing stops (default 0.15)", false},
@@ -148,13 +152,15 @@ inline mhbs::protocol::biaxial_settings settings_from(const arguments& a) {
     e.tolerance = a.number("tolerance", chosen.tolerance.value_or(e.tolerance));
     e.side_tolerance = a.number("side-tolerance", chosen.side_tolerance.value_or(e.side_tolerance));
     e.platen_rate = a.number("platen-rate", e.platen_rate);
+    e.quiet_share = a.number("quiet-share", e.quiet_share);
     e.max_relax_steps = a.integer("max-relax-steps", e.max_relax_steps);
     const std::string move = a.text("move", chosen.move);
     if (move == "platen") e.move = mhbs::protocol::move_choice::platen;
     else if (move == "affine") e.move = mhbs::protocol::move_choice::affine;
     else throw usage_error(fmt::format("--move must be 'platen' or 'affine', got '{}'", move));
     if (s.loading != mhbs::protocol::loading_choice::equilibrium)
-        for (const char* knob : {"strain-increment", "max-increment", "move", "tolerance", "side-tolerance", "platen-rate", "max-relax-steps"})
+        for (const char* knob : {"strain-increment", "max-increment", "move", "tolerance", "side-tolerance", "platen-rate", "quiet-share",
+                                 "max-relax-steps"})
             if (a.has(knob)) throw usage_error(fmt::format("--{} needs --loading equilibrium", knob));
     s.packing_file = a.text("packing", "");
     s.post_failure = mhbs::contact::post_failure_from(a.text("post-failure", "stiff_debris"), "--post-failure");

@@ -31,6 +31,8 @@ expect_refused "equilibrium.increment" --loading equilibrium --strain-increment 
 expect_refused "equilibrium.platen_rate" --loading equilibrium --platen-rate 0
 expect_refused "equilibrium.max_relax_steps" --loading equilibrium --max-relax-steps 0
 expect_refused "--tolerance needs --loading equilibrium" --tolerance 1e-4
+expect_refused "equilibrium.quiet_share" --loading equilibrium --quiet-share 1
+expect_refused "--quiet-share needs --loading equilibrium" --quiet-share 1e-3
 expect_refused "--loading" --loading slow
 expect_refused "--check-convergence" --check-convergence tolerance
 expect_refused "--check-convergence" --loading equilibrium --check-convergence rate

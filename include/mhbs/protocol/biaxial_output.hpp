@@ -184,6 +184,7 @@ public:
             .number("tolerance", s.equilibrium.tolerance)
             .number("side_tolerance", s.equilibrium.side_tolerance)
             .number("platen_rate", s.equilibrium.platen_rate)
+            .number("quiet_share", s.equilibrium.quiet_share)
             .integer("max_relax_steps", s.equilibrium.max_relax_steps)
             .number("max_strain", s.max_strain)
             .number("density_scaling", s.time_step.density_scaling)
