@@ -67,6 +67,11 @@ struct run_measures {
 
 namespace detail {
 
+/// A whole number read from JSON (null, NaN or beyond range: `fallback`), cast without UB.
+[[nodiscard]] inline long long whole_number(std::optional<double> v, long long fallback) {
+    return v && std::isfinite(*v) && std::abs(*v) < 9.0e18 ? (long long)*v : fallback;
+}
+
 [[nodiscard]] inline double interpolate(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
     for (std::size_t k = 1; k < xs.size(); ++k)
         if (xs[k] >= x) {
@@ -143,8 +148,8 @@ namespace detail {
     r.residual_q = s.residual_q;
     r.states = s.states;
     r.states_eps_a = s.states_eps_a;
-    r.seed = int(json_number(text, "inputs.seed").value_or(0));
-    r.particles = (long long)json_number(text, "particles").value_or(0);
+    r.seed = int(detail::whole_number(json_number(text, "inputs.seed"), 0));
+    r.particles = detail::whole_number(json_number(text, "particles"), 0);
     // `"bonds": false` marks an unbonded run (--no-bonds); older summaries without the key had bonds.
     const std::size_t at = json_value_position(text, "inputs.bonds");
     const bool bonds = at == std::string::npos || text.find_first_not_of(" \t\r\n", at) == text.find("true", at);
@@ -155,7 +160,7 @@ namespace detail {
                                      json_number(text, "inputs.l_min").value_or(scorecard_nan),
                                      json_string(text, "inputs.bond_order").value_or("?"))
                        : std::string("no bonds");
-    r.bonds_initial = std::int64_t(json_number(text, "bonds_initial").value_or(0));
+    r.bonds_initial = detail::whole_number(json_number(text, "bonds_initial"), 0);
     r.final_eps_v = json_number(text, "final_eps_v").value_or(scorecard_nan);
     static constexpr std::array<const char*, 4> keys{"broken_tension", "broken_compression", "broken_shear_tension",
                                                      "broken_shear_compression"};
@@ -171,11 +176,11 @@ namespace detail {
         const std::string b = detail::read_text(bands_file);
         // The band at E, or at the latest state analysed before it (a screen to 6 % ends at D).
         for (const char* state : {"E", "D", "C"})
-            if (const auto t = json_number(b, fmt::format("results.{}.since_O.average.type", state))) {
-                r.band_type = int(*t);
+            if (const auto t = json_number(b, fmt::format("results.{}.since_O.average.type", state)); t && std::isfinite(*t)) {
+                r.band_type = int(detail::whole_number(t, -1));
                 for (int k = 1; k <= 9; ++k)
-                    if (const auto c = json_number(b, fmt::format("results.{}.since_O.average.band_{}.criteria", state, k)))
-                        r.band_criteria = std::max(r.band_criteria, int(*c));
+                    r.band_criteria = std::max(r.band_criteria, int(detail::whole_number(json_number(
+                        b, fmt::format("results.{}.since_O.average.band_{}.criteria", state, k)), -1)));
                 r.in_band = json_number(b, fmt::format("breakage_since_B_in_band.{}.fraction_inside", state))
                                 .value_or(scorecard_nan);
                 break;
