@@ -4,6 +4,7 @@
 // source's findings (spec section 10; measure/scorecard.hpp): each finding with its measure and
 // threshold, the values with the seed scatter, and the verdict.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -82,6 +83,45 @@ std::string points_table(const std::vector<m::scored_run>& runs) {
     return t;
 }
 
+/// Per condition and sigma_3': the bonds the shear broke up to the peak and after it (% of those
+/// formed), and the mix of failure modes in each part (%, t / c / st / sc, seed mean +- half range).
+std::string modes_table(const std::vector<m::scored_run>& runs) {
+    std::map<std::tuple<double, double, double>, std::vector<const m::scored_run*>> groups;
+    for (const auto& r : runs) groups[{r.temperature, r.water_pressure, r.confining}].push_back(&r);
+    std::string t =
+        "| condition | sigma_3' (kPa) | seeds | broken in shear to the peak (%) | their modes t / c / st / sc (%) | "
+        "broken after the peak (%) | their modes t / c / st / sc (%) |\n|---|---|---|---|---|---|---|\n";
+    const auto mix = [](const std::vector<std::array<double, 4>>& v) {
+        std::string out;
+        for (std::size_t k = 0; k < 4; ++k) {
+            std::vector<double> col;
+            for (const auto& a : v) col.push_back(100 * a[k]);
+            out += (k ? " / " : "") + m::detail::with_scatter(m::spread(col), 1, 0);
+        }
+        return out;
+    };
+    for (const auto& [key, g] : groups) {
+        std::vector<double> to_peak, after;
+        std::vector<std::array<double, 4>> to_peak_mix, after_mix;
+        std::string seeds;
+        for (const auto* r : g) {
+            const auto sp = m::split_modes_at_peak(*r);
+            if (!std::isfinite(sp.to_peak)) continue;
+            seeds += (seeds.empty() ? "" : ", ") + std::to_string(r->seed);
+            to_peak.push_back(100 * sp.to_peak);
+            after.push_back(100 * sp.after_peak);
+            to_peak_mix.push_back(sp.to_peak_mix);
+            after_mix.push_back(sp.after_peak_mix);
+        }
+        if (seeds.empty()) continue;  // unbonded, or a history without per-mode counts
+        t += fmt::format("| {} | {:g} | {} | {} | {} | {} | {} |\n",
+                         m::detail::condition_name(std::get<0>(key), std::get<1>(key)), std::get<2>(key) / 1e3, seeds,
+                         m::detail::with_scatter(m::spread(to_peak), 1, 1), mix(to_peak_mix),
+                         m::detail::with_scatter(m::spread(after), 1, 1), mix(after_mix));
+    }
+    return t;
+}
+
 /// One Markdown row of verdicts (a candidate beside others), and the header it goes under.
 std::string verdict_row(const std::string& label, const std::vector<m::finding>& findings) {
     std::string row = "| " + label + " |";
@@ -140,10 +180,11 @@ int main(int argc, char** argv) {
             "must be of one candidate (the bond law's choices and the phase policy); a seed at another size is\n"
             "another specimen. `compare NAME=DIR,DIR... NAME=...` scores each candidate and prints one row of\n"
             "verdicts per candidate under one header.",
-            {{"table", "findings|envelopes|points|verdicts|header",
+            {{"table", "findings|envelopes|points|modes|verdicts|header",
               "findings: the scorecard (default); envelopes: c and phi per condition; points: per condition and "
               "sigma_3', the peak (the bonded cascade or a later maximum), residual and bonds broken before shear "
-              "and by the end; verdicts: one row of verdicts "
+              "and by the end; modes: per condition and sigma_3', the bonds the shear broke up to the peak and after "
+              "it, with their failure modes; verdicts: one row of verdicts "
               "(--label) to set beside other candidates; header: the header of those rows",
               false},
              {"label", "NAME", "the first cell of --table verdicts (default: the first DIR)", false},
@@ -176,12 +217,13 @@ int main(int argc, char** argv) {
             if (args.has("out")) mhbs::io::write_file_atomically(args.text("out", ""), text);
             return 0;
         }
-        const std::string table = args.choice("table", {"findings", "envelopes", "points", "verdicts", "header"});
+        const std::string table = args.choice("table", {"findings", "envelopes", "points", "modes", "verdicts", "header"});
         const auto runs = read_candidate(dirs);
         const auto findings = m::score(runs, confining);
         if (table == "findings") text = m::scorecard_markdown(findings);
         if (table == "envelopes") text = envelope_table(m::fit_envelopes(runs));
         if (table == "points") text = points_table(runs);
+        if (table == "modes") text = modes_table(runs);
         if (table == "verdicts") text = verdict_row(args.text("label", dirs.front()), findings);
         if (table == "header") text = verdict_header(findings);
         fmt::print("{}", text);

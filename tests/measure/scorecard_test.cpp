@@ -2,6 +2,7 @@
 // single-test measures are known.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -119,4 +120,37 @@ TEST_CASE("a single test's measures: softening, breakage before A, where the bre
     // The same run at 2 MPa is no single test at 1 MPa.
     r.confining = 2e6;
     CHECK(row(m::score({r}), "a peak followed by strain softening").result == m::verdict::not_measured);
+}
+
+TEST_CASE("the failure modes of the shear split at the peak's row", "[measure][scorecard]") {
+    // 1000 bonds; per-mode counts (t, c, st, sc) at eps_a 0, 0.001, 0.002 (the peak), 0.003, 0.004:
+    // (0,5,0,0) (0,8,1,1) (0,25,10,5) (0,30,40,20) (0,35,60,30). The 5 of the first row broke before
+    // the shear and are left out. To the peak: (0,20,10,5), 35 bonds = 0.035, mix 0 / 20/35 = 0.5714 /
+    // 10/35 = 0.2857 / 5/35 = 0.1429. After: (0,10,50,25), 85 = 0.085, mix 0 / 0.1176 / 0.5882 / 0.2941.
+    m::scored_run r;
+    r.bonds_initial = 1000;
+    r.eps_a_at_peak = 0.002;
+    r.rows = {{0, 0}, {0.001, 2.0e6}, {0.002, 3.0e6}, {0.003, 1.5e6}, {0.004, 1.0e6}};
+    r.broken_rows = {{0, 5, 0, 0}, {0, 8, 1, 1}, {0, 25, 10, 5}, {0, 30, 40, 20}, {0, 35, 60, 30}};
+    const auto sp = m::split_modes_at_peak(r);
+    CHECK(sp.to_peak == Approx(0.035));
+    CHECK(sp.to_peak_mix[0] == Approx(0).margin(1e-12));
+    CHECK(sp.to_peak_mix[1] == Approx(20.0 / 35));
+    CHECK(sp.to_peak_mix[2] == Approx(10.0 / 35));
+    CHECK(sp.to_peak_mix[3] == Approx(5.0 / 35));
+    CHECK(sp.after_peak == Approx(0.085));
+    CHECK(sp.after_peak_mix[2] == Approx(50.0 / 85));
+    CHECK(sp.after_peak_mix[3] == Approx(25.0 / 85));
+    // A peak on the last row: nothing broke after it, its mix is unknown, not zero.
+    r.eps_a_at_peak = 0.004;
+    const auto last = m::split_modes_at_peak(r);
+    CHECK(last.to_peak == Approx(0.12));  // (0,30,60,30) = 120 of 1000
+    CHECK(last.after_peak == Approx(0).margin(1e-12));
+    CHECK(std::isnan(last.after_peak_mix[1]));
+    // A history without per-mode counts (or an unbonded run) gives no split.
+    r.broken_rows.clear();
+    CHECK(std::isnan(m::split_modes_at_peak(r).to_peak));
+    r.broken_rows = {{0, 5, 0, 0}, {0, 8, 1, 1}, {0, 25, 10, 5}, {0, 30, 40, 20}, {0, 35, 60, 30}};
+    r.bonds_initial = 0;
+    CHECK(std::isnan(m::split_modes_at_peak(r).to_peak));
 }

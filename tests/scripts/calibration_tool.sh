@@ -61,6 +61,21 @@ grep -q "^| 274 K / 10 MPa | 1 | 354 | 19.5 | 0 | 30.0 |" "$dir/env.md" || fail 
 # 0.5 %), so it is a later maximum; no bond broke before shear, 500 of 1000 by the end.
 "$tool" score --table points "$dir/a" | grep -q "^| 274 K / 10 MPa | 1000 | 1 | 2000 | 1.00 | a later maximum | 2000 | 0.0 | 50 |" ||
   fail "points table: $("$tool" score --table points "$dir/a")"
+# modes: the histories of a/ stop before the per-mode counts, so they give no row; c/ has them:
+# (t, c, st, sc) 0 at 0 %, (0, 60, 20, 20) at the peak (1 %), then c + 8, st + 56, sc + 16 per %, so
+# (0, 100, 300, 100) at 6 %: 100 of 1000 to the peak (10.0 %, mix 0 / 60 / 20 / 20), 400 after it
+# (40.0 %: 0 / 40 / 280 / 80 of 400 = 0 / 10 / 70 / 20).
+[[ $("$tool" score --table modes "$dir/a" | grep -c '^| 274') == 0 ]] || fail "modes without per-mode counts: $("$tool" score --table modes "$dir/a")"
+run c/T274/s1000 274 1.0e7 1.0e6 1 2000 2000
+{
+  echo "step,time,eps_a,sigma_1,sigma_3,q,eps_v,bonds_intact,broken_tension,broken_compression,broken_shear_tension,broken_shear_compression,breakage_rate"
+  echo "0,0,0.00,0,0,0,0,1000,0,0,0,0,0"
+  for k in 1 2 3 4 5 6; do
+    echo "$k,$k,0.0$k,0,0,2000000,0,$((900 - 80 * (k - 1))),0,$((60 + 8 * (k - 1))),$((20 + 56 * (k - 1))),$((20 + 16 * (k - 1))),0"
+  done
+} >"$dir/c/T274/s1000/history.csv"
+"$tool" score --table modes "$dir/c" | grep -q "^| 274 K / 10 MPa | 1000 | 1 | 10.0 | 0 / 60 / 20 / 20 | 40.0 | 0 / 10 / 70 / 20 |" ||
+  fail "modes table: $("$tool" score --table modes "$dir/c")"
 "$tool" score --table verdicts --label today "$dir/a" | grep -q "^| today | not met (0 of 1) | met (1 of 1) | met (1 of 1) |" ||
   fail "verdict row: $("$tool" score --table verdicts --label today "$dir/a")"
 

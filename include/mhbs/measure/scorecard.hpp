@@ -41,6 +41,7 @@ struct scored_run {
     std::array<double, 4> broken{};  // tension, compression, shear-tension, shear-compression
     std::vector<strain_and_q> rows;  // history: eps_a, q
     std::vector<double> eps_v, intact;  // history, beside rows
+    std::vector<std::array<double, 4>> broken_rows;  // history's broken counts per mode, beside rows (empty: not in the file)
     std::string states;
     std::vector<double> states_eps_a;
     // From localization/bands.json (absent: type -1, NaN).
@@ -134,6 +135,35 @@ namespace detail {
     return m;
 }
 
+/// Which modes the shear broke bonds in, before and after the peak: the bonded cascade against
+/// what follows it (the source's mode finding is about the whole test; this says which part of the
+/// test sets the mix).
+struct mode_split {
+    double to_peak = scorecard_nan, after_peak = scorecard_nan;  // bonds broken in shear, as shares of those formed
+    std::array<double, 4> to_peak_mix{}, after_peak_mix{};      // shares of those broken in each mode (NaN: none broke)
+};
+
+/// From the history's per-mode counts: the first row (the end of the consolidation) to the peak's
+/// row, and the peak's row to the last. No per-mode history or no bonds: all NaN.
+[[nodiscard]] inline mode_split split_modes_at_peak(const scored_run& r) {
+    mode_split m;
+    m.to_peak_mix.fill(scorecard_nan);
+    m.after_peak_mix.fill(scorecard_nan);
+    if (r.bonds_initial <= 0 || r.broken_rows.size() != r.rows.size() || r.rows.empty()) return m;
+    std::size_t peak = 0;
+    while (peak + 1 < r.rows.size() && r.rows[peak].eps_a < r.eps_a_at_peak - 1e-12) ++peak;
+    const auto part = [&](std::size_t from, std::size_t to, double& share, std::array<double, 4>& mix) {
+        double total = 0;
+        for (std::size_t k = 0; k < 4; ++k) total += r.broken_rows[to][k] - r.broken_rows[from][k];
+        share = total / double(r.bonds_initial);
+        if (total > 0)
+            for (std::size_t k = 0; k < 4; ++k) mix[k] = (r.broken_rows[to][k] - r.broken_rows[from][k]) / total;
+    };
+    part(0, peak, m.to_peak, m.to_peak_mix);
+    part(peak, r.rows.size() - 1, m.after_peak, m.after_peak_mix);
+    return m;
+}
+
 /// The run in `dir`: summary.json and history.csv, and localization/bands.json where present.
 [[nodiscard]] inline scored_run read_scored_run(const std::string& dir) {
     scored_run r;
@@ -165,11 +195,17 @@ namespace detail {
     static constexpr std::array<const char*, 4> keys{"broken_tension", "broken_compression", "broken_shear_tension",
                                                      "broken_shear_compression"};
     for (std::size_t k = 0; k < keys.size(); ++k) r.broken[k] = json_number(text, keys[k]).value_or(0);
-    for (const auto& row : detail::read_numeric_csv(
-             dir + "/history.csv", {"step", "time", "eps_a", "sigma_1", "sigma_3", "q", "eps_v", "bonds_intact"})) {
+    std::vector<std::string> columns{"step", "time", "eps_a", "sigma_1", "sigma_3", "q", "eps_v", "bonds_intact"};
+    // The per-mode counts follow in every history mhbs writes; a hand-made one may stop before them.
+    const std::string history = dir + "/history.csv";
+    if (detail::read_text(history).rfind(detail::joined(columns) + ",broken_tension,broken_compression,"
+                                         "broken_shear_tension,broken_shear_compression", 0) == 0)
+        for (const char* k : keys) columns.push_back(k);
+    for (const auto& row : detail::read_numeric_csv(history, columns)) {
         r.rows.push_back({row[2], row[5]});
         r.eps_v.push_back(row[6]);
         r.intact.push_back(row[7]);
+        if (row.size() == 12) r.broken_rows.push_back({row[8], row[9], row[10], row[11]});
     }
     const std::string bands_file = dir + "/localization/bands.json";
     if (std::filesystem::exists(bands_file)) {
