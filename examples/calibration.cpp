@@ -122,6 +122,43 @@ std::string modes_table(const std::vector<m::scored_run>& runs) {
     return t;
 }
 
+/// Per condition and sigma_3': what the bonds carry beyond their host sand, seed by seed on the same
+/// specimen (the unbonded run of that seed, size and sigma_3', any T and sigma_w): the bonded peak q,
+/// the host's q at the same axial strain, their difference; the residuals and theirs.
+std::string host_table(const std::vector<m::scored_run>& runs, const std::vector<m::scored_run>& host) {
+    std::map<std::tuple<double, double, double>, std::vector<const m::scored_run*>> groups;
+    for (const auto& r : runs) groups[{r.temperature, r.water_pressure, r.confining}].push_back(&r);
+    std::string t =
+        "| condition | sigma_3' (kPa) | seeds | peak q (kPa) | the host's q there (kPa) | the bonds' share (kPa) | "
+        "residual q (kPa) | the host's residual (kPa) | residual beyond the host's (kPa) |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& [key, g] : groups) {
+        std::vector<double> peak, there, share, residual, host_residual, beyond;
+        std::string seeds;
+        for (const auto* r : g) {
+            const auto h = std::find_if(host.begin(), host.end(), [&](const m::scored_run& u) {
+                return u.seed == r->seed && u.particles == r->particles && u.confining == r->confining;
+            });
+            if (h == host.end() || h->rows.size() < 2) continue;
+            std::vector<double> eps, q;
+            for (const auto& row : h->rows) eps.push_back(row.eps_a), q.push_back(row.q);
+            seeds += (seeds.empty() ? "" : ", ") + std::to_string(r->seed);
+            peak.push_back(r->peak_q);
+            there.push_back(m::detail::interpolate(eps, q, r->eps_a_at_peak));
+            share.push_back(peak.back() - there.back());
+            residual.push_back(r->residual_q);
+            host_residual.push_back(h->residual_q);
+            beyond.push_back(r->residual_q - h->residual_q);
+        }
+        if (seeds.empty()) continue;  // no host run of these seeds and this sigma_3'
+        const auto kpa = [](const std::vector<double>& v) { return m::detail::with_scatter(m::spread(v), 1e-3, 0); };
+        t += fmt::format("| {} | {:g} | {} | {} | {} | {} | {} | {} | {} |\n",
+                         m::detail::condition_name(std::get<0>(key), std::get<1>(key)), std::get<2>(key) / 1e3, seeds,
+                         kpa(peak), kpa(there), kpa(share), kpa(residual), kpa(host_residual), kpa(beyond));
+    }
+    return t;
+}
+
 /// One Markdown row of verdicts (a candidate beside others), and the header it goes under.
 std::string verdict_row(const std::string& label, const std::vector<m::finding>& findings) {
     std::string row = "| " + label + " |";
@@ -180,14 +217,16 @@ int main(int argc, char** argv) {
             "must be of one candidate (the bond law's choices and the phase policy); a seed at another size is\n"
             "another specimen. `compare NAME=DIR,DIR... NAME=...` scores each candidate and prints one row of\n"
             "verdicts per candidate under one header.",
-            {{"table", "findings|envelopes|points|modes|verdicts|header",
+            {{"table", "findings|envelopes|points|modes|host|verdicts|header",
               "findings: the scorecard (default); envelopes: c and phi per condition; points: per condition and "
               "sigma_3', the peak (the bonded cascade or a later maximum), residual and bonds broken before shear "
               "and by the end; modes: per condition and sigma_3', the bonds the shear broke up to the peak and after "
-              "it, with their failure modes; verdicts: one row of verdicts "
+              "it, with their failure modes; host: per condition and sigma_3', the peak against the host sand's q at "
+              "the same strain and the residual against the host's (--host); verdicts: one row of verdicts "
               "(--label) to set beside other candidates; header: the header of those rows",
               false},
              {"label", "NAME", "the first cell of --table verdicts (default: the first DIR)", false},
+             {"host", "DIR[,DIR...]", "--table host: the unbonded runs (--no-bonds) of the same specimens", false},
              {"confining", "Pa", "sigma_3' of the single-test findings (default 1e6)", false},
              {"out", "FILE", "also write the table to FILE", false}},
             "score DIR [DIR...] | compare NAME=DIR[,DIR...] [NAME=...]");
@@ -217,13 +256,22 @@ int main(int argc, char** argv) {
             if (args.has("out")) mhbs::io::write_file_atomically(args.text("out", ""), text);
             return 0;
         }
-        const std::string table = args.choice("table", {"findings", "envelopes", "points", "modes", "verdicts", "header"});
+        const std::string table = args.choice("table", {"findings", "envelopes", "points", "modes", "host", "verdicts", "header"});
         const auto runs = read_candidate(dirs);
         const auto findings = m::score(runs, confining);
         if (table == "findings") text = m::scorecard_markdown(findings);
         if (table == "envelopes") text = envelope_table(m::fit_envelopes(runs));
         if (table == "points") text = points_table(runs);
         if (table == "modes") text = modes_table(runs);
+        if (table == "host") {
+            if (!args.has("host")) throw mhbs_examples::usage_error("--table host needs --host DIR[,DIR...]");
+            const auto [label, folders] = labelled_folders("host=" + args.text("host", ""));
+            const auto host = read_candidate(folders);
+            if (host.front().settings != "no bonds")
+                throw mhbs_examples::usage_error(fmt::format("--host: '{}' holds bonded runs ({})", host.front().dir,
+                                                             host.front().settings));
+            text = host_table(runs, host);
+        }
         if (table == "verdicts") text = verdict_row(args.text("label", dirs.front()), findings);
         if (table == "header") text = verdict_header(findings);
         fmt::print("{}", text);

@@ -76,6 +76,14 @@ run c/T274/s1000 274 1.0e7 1.0e6 1 2000 2000
 } >"$dir/c/T274/s1000/history.csv"
 "$tool" score --table modes "$dir/c" | grep -q "^| 274 K / 10 MPa | 1000 | 1 | 10.0 | 0 / 60 / 20 / 20 | 40.0 | 0 / 10 / 70 / 20 |" ||
   fail "modes table: $("$tool" score --table modes "$dir/c")"
+# host: an unbonded run of the same seed and sigma_3' (q 500 kPa at 1 %, 800 from 2 % on): at a's
+# 1 MPa peak (2000 kPa at 1 %) the host carries 500, the bonds 1500; residuals 2000 against 800.
+run h/T274/s1000 274 1.0e7 1.0e6 1 500 800
+sed -i 's/"seed": 1}/"seed": 1, "bonds": false}/' "$dir/h/T274/s1000/summary.json"
+"$tool" score --table host --host "$dir/h" "$dir/a" | grep -q "^| 274 K / 10 MPa | 1000 | 1 | 2000 | 500 | 1500 | 2000 | 800 | 1200 |" ||
+  fail "host table: $("$tool" score --table host --host "$dir/h" "$dir/a")"
+"$tool" score --table host --host "$dir/a" "$dir/a" >"$dir/host_bonded.txt" 2>&1
+(($? == 2)) && grep -q "holds bonded runs" "$dir/host_bonded.txt" || fail "a bonded --host was not refused: $(cat "$dir/host_bonded.txt")"
 "$tool" score --table verdicts --label today "$dir/a" | grep -q "^| today | not met (0 of 1) | met (1 of 1) | met (1 of 1) |" ||
   fail "verdict row: $("$tool" score --table verdicts --label today "$dir/a")"
 
