@@ -23,13 +23,30 @@ namespace {
 
 namespace m = mhbs::measure;
 
+/// A test: (T, sigma_w, sigma_3'); its runs are its seeds.
+using test_key = std::tuple<double, double, double>;
+
+[[nodiscard]] std::map<test_key, std::vector<const m::scored_run*>> runs_by_test(const std::vector<m::scored_run>& runs) {
+    std::map<test_key, std::vector<const m::scored_run*>> groups;
+    for (const auto& r : runs) groups[{r.temperature, r.water_pressure, r.confining}].push_back(&r);
+    return groups;
+}
+
+void add_seed(std::string& seeds, int seed) { seeds += (seeds.empty() ? "" : ", ") + std::to_string(seed); }
+
+/// The first cells of a test's row: the condition, sigma_3' (kPa) and the seeds.
+[[nodiscard]] std::string test_cells(const test_key& key, const std::string& seeds) {
+    return fmt::format("| {} | {:g} | {} |", m::detail::condition_name(std::get<0>(key), std::get<1>(key)),
+                       std::get<2>(key) / 1e3, seeds);
+}
+
 std::string envelope_table(const std::vector<m::condition_envelope>& envs) {
     std::string t =
         "| condition | seeds | peak c (kPa) | peak phi (deg) | residual c (kPa) | residual phi (deg) |\n"
         "|---|---|---|---|---|---|\n";
     for (const auto& e : envs) {
         std::string seeds;
-        for (int s : e.seeds) seeds += (seeds.empty() ? "" : ", ") + std::to_string(s);
+        for (int s : e.seeds) add_seed(seeds, s);
         t += fmt::format("| {} | {} | {} | {} | {} | {} |\n", m::detail::condition_name(e.temperature, e.water_pressure),
                          seeds, m::detail::with_scatter(m::spread(e.c_peak), 1e-3, 0),
                          m::detail::with_scatter(m::spread(e.phi_peak), 1, 1),
@@ -43,8 +60,7 @@ std::string envelope_table(const std::vector<m::condition_envelope>& envs) {
 /// of strain after the largest breakage rate; else a later maximum), the residual, and the share of
 /// the bonds broken before shear (by the consolidation, where bonds formed first) and by the end.
 std::string points_table(const std::vector<m::scored_run>& runs) {
-    std::map<std::tuple<double, double, double>, std::vector<const m::scored_run*>> groups;
-    for (const auto& r : runs) groups[{r.temperature, r.water_pressure, r.confining}].push_back(&r);
+    const auto groups = runs_by_test(runs);
     std::string t =
         "| condition | sigma_3' (kPa) | seeds | peak q (kPa) | peak at (%) | the peak is | residual q (kPa) | "
         "broken before shear (%) | broken at the end (%) |\n|---|---|---|---|---|---|---|---|---|\n";
@@ -53,7 +69,7 @@ std::string points_table(const std::vector<m::scored_run>& runs) {
         std::string seeds;
         int cascade = 0;
         for (const auto* r : g) {
-            seeds += (seeds.empty() ? "" : ", ") + std::to_string(r->seed);
+            add_seed(seeds, r->seed);
             peak.push_back(r->peak_q);
             at.push_back(100 * r->eps_a_at_peak);
             residual.push_back(r->residual_q);
@@ -74,8 +90,7 @@ std::string points_table(const std::vector<m::scored_run>& runs) {
                                  : cascade == int(g.size()) ? "the bonded cascade"
                                  : cascade == 0             ? "a later maximum"
                                                             : fmt::format("the cascade in {} of {}", cascade, g.size());
-        t += fmt::format("| {} | {:g} | {} | {} | {} | {} | {} | {} | {} |\n",
-                         m::detail::condition_name(std::get<0>(key), std::get<1>(key)), std::get<2>(key) / 1e3, seeds,
+        t += test_cells(key, seeds) + fmt::format(" {} | {} | {} | {} | {} | {} |\n",
                          m::detail::with_scatter(m::spread(peak), 1e-3, 0), range(at), kind,
                          m::detail::with_scatter(m::spread(residual), 1e-3, 0),
                          m::detail::with_scatter(m::spread(before), 1, 1), m::detail::with_scatter(m::spread(end), 1, 0));
@@ -86,8 +101,7 @@ std::string points_table(const std::vector<m::scored_run>& runs) {
 /// Per condition and sigma_3': the bonds the shear broke up to the peak and after it (% of those
 /// formed), and the mix of failure modes in each part (%, t / c / st / sc, seed mean +- half range).
 std::string modes_table(const std::vector<m::scored_run>& runs) {
-    std::map<std::tuple<double, double, double>, std::vector<const m::scored_run*>> groups;
-    for (const auto& r : runs) groups[{r.temperature, r.water_pressure, r.confining}].push_back(&r);
+    const auto groups = runs_by_test(runs);
     std::string t =
         "| condition | sigma_3' (kPa) | seeds | broken in shear to the peak (%) | their modes t / c / st / sc (%) | "
         "broken after the peak (%) | their modes t / c / st / sc (%) |\n|---|---|---|---|---|---|---|\n";
@@ -107,15 +121,14 @@ std::string modes_table(const std::vector<m::scored_run>& runs) {
         for (const auto* r : g) {
             const auto sp = m::split_modes_at_peak(*r);
             if (!std::isfinite(sp.to_peak)) continue;
-            seeds += (seeds.empty() ? "" : ", ") + std::to_string(r->seed);
+            add_seed(seeds, r->seed);
             to_peak.push_back(100 * sp.to_peak);
             after.push_back(100 * sp.after_peak);
             to_peak_mix.push_back(sp.to_peak_mix);
             after_mix.push_back(sp.after_peak_mix);
         }
         if (seeds.empty()) continue;  // unbonded, or a history without per-mode counts
-        t += fmt::format("| {} | {:g} | {} | {} | {} | {} | {} |\n",
-                         m::detail::condition_name(std::get<0>(key), std::get<1>(key)), std::get<2>(key) / 1e3, seeds,
+        t += test_cells(key, seeds) + fmt::format(" {} | {} | {} | {} |\n",
                          m::detail::with_scatter(m::spread(to_peak), 1, 1), mix(to_peak_mix),
                          m::detail::with_scatter(m::spread(after), 1, 1), mix(after_mix));
     }
@@ -126,8 +139,7 @@ std::string modes_table(const std::vector<m::scored_run>& runs) {
 /// specimen (the unbonded run of that seed, size and sigma_3', any T and sigma_w): the bonded peak q,
 /// the host's q at the same axial strain, their difference; the residuals and theirs.
 std::string host_table(const std::vector<m::scored_run>& runs, const std::vector<m::scored_run>& host) {
-    std::map<std::tuple<double, double, double>, std::vector<const m::scored_run*>> groups;
-    for (const auto& r : runs) groups[{r.temperature, r.water_pressure, r.confining}].push_back(&r);
+    const auto groups = runs_by_test(runs);
     std::string t =
         "| condition | sigma_3' (kPa) | seeds | peak q (kPa) | the host's q there (kPa) | the bonds' share (kPa) | "
         "residual q (kPa) | the host's residual (kPa) | residual beyond the host's (kPa) |\n"
@@ -142,7 +154,7 @@ std::string host_table(const std::vector<m::scored_run>& runs, const std::vector
             if (h == host.end() || h->rows.size() < 2) continue;
             std::vector<double> eps, q;
             for (const auto& row : h->rows) eps.push_back(row.eps_a), q.push_back(row.q);
-            seeds += (seeds.empty() ? "" : ", ") + std::to_string(r->seed);
+            add_seed(seeds, r->seed);
             peak.push_back(r->peak_q);
             there.push_back(m::detail::interpolate(eps, q, r->eps_a_at_peak));
             share.push_back(peak.back() - there.back());
@@ -152,9 +164,8 @@ std::string host_table(const std::vector<m::scored_run>& runs, const std::vector
         }
         if (seeds.empty()) continue;  // no host run of these seeds and this sigma_3'
         const auto kpa = [](const std::vector<double>& v) { return m::detail::with_scatter(m::spread(v), 1e-3, 0); };
-        t += fmt::format("| {} | {:g} | {} | {} | {} | {} | {} | {} | {} |\n",
-                         m::detail::condition_name(std::get<0>(key), std::get<1>(key)), std::get<2>(key) / 1e3, seeds,
-                         kpa(peak), kpa(there), kpa(share), kpa(residual), kpa(host_residual), kpa(beyond));
+        t += test_cells(key, seeds) + fmt::format(" {} | {} | {} | {} | {} | {} |\n", kpa(peak), kpa(there), kpa(share),
+                                                  kpa(residual), kpa(host_residual), kpa(beyond));
     }
     return t;
 }

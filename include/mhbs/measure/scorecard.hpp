@@ -198,9 +198,9 @@ struct mode_split {
     std::vector<std::string> columns{"step", "time", "eps_a", "sigma_1", "sigma_3", "q", "eps_v", "bonds_intact"};
     // The per-mode counts follow in every history mhbs writes; a hand-made one may stop before them.
     const std::string history = dir + "/history.csv";
-    if (detail::read_text(history).rfind(detail::joined(columns) + ",broken_tension,broken_compression,"
-                                         "broken_shear_tension,broken_shear_compression", 0) == 0)
-        for (const char* k : keys) columns.push_back(k);
+    std::vector<std::string> with_modes = columns;
+    with_modes.insert(with_modes.end(), keys.begin(), keys.end());
+    if (detail::has_header(history, with_modes)) columns = with_modes;
     for (const auto& row : detail::read_numeric_csv(history, columns)) {
         r.rows.push_back({row[2], row[5]});
         r.eps_v.push_back(row[6]);
